@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.16)
+project(Generalized_cylinder_decomposition VERSION 0.1.0 LANGUAGES CXX)
+
+# ---------------------------------------------------------------------------
+# Options
+# ---------------------------------------------------------------------------
+option(GCD_BUILD_EXAMPLES   "Build the example programs"                  ON)
+option(GCD_BUILD_TESTS      "Build the GoogleTest suites"                 ON)
+option(GCD_BUILD_BENCHMARKS "Build the Google Benchmark programs"         ON)
+option(GCD_SANITIZE         "Build with AddressSanitizer + UBSan"         OFF)
+option(GCD_USE_CCACHE       "Use ccache when it is installed"             ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# CGAL is slow without optimization: tests are built optimized too.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# CGAL's own configuration checks the build type; it must not override ours.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+if(GCD_USE_CCACHE)
+  find_program(CCACHE_PROGRAM ccache)
+  if(CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  endif()
+endif()
+
+# ---------------------------------------------------------------------------
+# Dependencies (all from Debian's packages: see scripts/install_dependencies.sh)
+# ---------------------------------------------------------------------------
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost REQUIRED)
+
+# ---------------------------------------------------------------------------
+# Compiler flags shared by every target of the project
+# ---------------------------------------------------------------------------
+add_library(gcd_warnings INTERFACE)
+target_compile_options(gcd_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+
+if(GCD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------
+# The package: header-only
+# ---------------------------------------------------------------------------
+add_library(CGAL_Generalized_cylinder_decomposition INTERFACE)
+add_library(CGAL::Generalized_cylinder_decomposition ALIAS CGAL_Generalized_cylinder_decomposition)
+target_include_directories(CGAL_Generalized_cylinder_decomposition INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(CGAL_Generalized_cylinder_decomposition INTERFACE CGAL::CGAL Eigen3::Eigen)
+
+install(DIRECTORY include/CGAL DESTINATION include)
+
+# The synthetic shapes with ground truth, shared by tests, benchmarks and examples.
+add_subdirectory(synthetic_shapes)
+
+if(GCD_BUILD_EXAMPLES)
+  add_subdirectory(examples/Generalized_cylinder_decomposition)
+endif()
+
+if(GCD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Generalized_cylinder_decomposition)
+endif()
+
+if(GCD_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmark)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()

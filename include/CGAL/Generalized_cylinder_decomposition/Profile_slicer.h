@@ -1,0 +1,273 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_PROFILE_SLICER_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_PROFILE_SLICER_H
+
+#include <CGAL/Generalized_cylinder_decomposition/Profile.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/AABB_tree_types.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/Plane_section_walker.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/variant/get.hpp>
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+
+/*!
+\ingroup PkgGeneralizedCylinderDecompositionRef
+
+Cuts a triangle mesh by planes into profiles: the connected cross-section around a
+point, every cross-section of a plane, or the cross-section around an axis point.
+
+The side of each vertex with respect to the plane is decided with the traits' exact
+predicate `Oriented_side_3`, so that profiles are well formed also where the plane goes
+through vertices, along edges or contains faces: a closed profile has no gap and no
+repeated point. Only the points where the profile crosses an edge are constructed, in
+double precision.
+
+An AABB tree over the faces, built once by the constructor, finds where a profile
+starts; the profile is then followed from face to face across shared edges, so the cost
+of one profile grows with its length, not with the size of the mesh. Queries are
+`const` and may run concurrently.
+
+The mesh need not be closed: where the surface has a border, a profile is open.
+
+\tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces are
+        triangles.
+\tparam GeomTraits a model of `GeneralizedCylinderDecompositionTraits`; by default the
+        kernel of the point type of `VertexPointMap`.
+\tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`;
+        by default the internal vertex point map of `TriangleMesh`.
+*/
+template <class TriangleMesh, class GeomTraits = Default, class VertexPointMap = Default>
+class Profile_slicer
+{
+public:
+  /// \name Types
+  /// @{
+  using Vertex_point_map = typename Default::Get<
+      VertexPointMap, typename boost::property_map<TriangleMesh, vertex_point_t>::const_type>::type;
+  using Geom_traits = typename Default::Get<
+      GeomTraits,
+      typename Kernel_traits<typename boost::property_traits<Vertex_point_map>::value_type>::Kernel>::type;
+  using Point_3 = typename Geom_traits::Point_3;
+  using Vector_3 = typename Geom_traits::Vector_3;
+  using Plane_3 = typename Geom_traits::Plane_3;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  /// the profile type
+  using Profile = Generalized_cylinder_decomposition::Profile<Point_3, face_descriptor>;
+  /// the AABB tree over the faces of the mesh
+  using AABB_tree = typename internal::Face_tree_types<TriangleMesh, Vertex_point_map, Geom_traits>::Tree;
+  /// @}
+
+private:
+  using Face_index_map = typename GetInitializedFaceIndexMap<TriangleMesh>::const_type;
+  using Walker = internal::Plane_section_walker<TriangleMesh, Vertex_point_map, Geom_traits, Face_index_map>;
+  using Segment = typename Walker::Segment;
+
+public:
+  /// \name Creation
+  /// @{
+
+  /*!
+  builds the AABB tree over the faces of `tm`, with its internal vertex point map.
+  The mesh must stay unchanged and alive while the slicer is used.
+  */
+  explicit Profile_slicer(const TriangleMesh& tm) : Profile_slicer(tm, get(CGAL::vertex_point, tm)) {}
+
+  /*!
+  builds the AABB tree over the faces of `tm`, with the points of `vpm`.
+  The mesh must stay unchanged and alive while the slicer is used.
+  */
+  Profile_slicer(const TriangleMesh& tm, const Vertex_point_map& vpm, const Geom_traits& gt = Geom_traits())
+    : tm_(tm), vpm_(vpm), gt_(gt),
+      face_index_(get_initialized_face_index_map(tm)),
+      tree_(faces(tm).first, faces(tm).second, tm, vpm)
+  {
+    tree_.build();
+    if (!tree_.empty()) tree_.accelerate_distance_queries();
+  }
+  /// @}
+
+  /// \name Queries
+  /// @{
+
+  /*!
+  returns the connected cross-section of the mesh by `plane` that passes nearest to
+  `point`, which is expected to lie on the surface and near the plane; none if the plane
+  misses the mesh.
+  */
+  std::optional<Profile> profile_through(const Plane_3& plane, const Point_3& point) const
+  {
+    if (tree_.empty()) return std::nullopt;
+    return profile_from(plane, point, tree_.closest_point_and_primitive(point).second);
+  }
+
+  /*!
+  writes every connected cross-section of the mesh by `plane` to `out`, a model of
+  `OutputIterator` accepting `Profile`. Their order depends only on the face indices of
+  the mesh. The cost grows with the number of faces the plane crosses.
+  */
+  template <class OutputIterator>
+  OutputIterator all_profiles(const Plane_3& plane, OutputIterator out) const
+  {
+    const Walker walker = make_walker(plane);
+    std::vector<face_descriptor> crossed;
+    tree_.all_intersected_primitives(plane, std::back_inserter(crossed));
+    std::sort(crossed.begin(), crossed.end(), [this](face_descriptor a, face_descriptor b) {
+      return get(face_index_, a) < get(face_index_, b);
+    });
+    std::unordered_set<std::size_t> visited;
+    for (face_descriptor f : crossed) {
+      for (const Segment& s : segments_of_face(walker, f)) {
+        if (visited.count(walker.id(s))) continue;
+        *out++ = walker.walk(s, visited);
+      }
+    }
+    return out;
+  }
+
+  /*!
+  returns the cross-section of the mesh by `plane` around `axis_point`, a point that is
+  usually inside the shape: the closed profile enclosing the projection of `axis_point`
+  on `plane` (the innermost one when several do) or, when none encloses it, the profile
+  nearest to it. Profiles are found by casting rays from that point in the plane, so the
+  cost does not grow with the mesh either. If `encloses` is not null, it tells whether
+  the returned profile encloses the axis point.
+  */
+  std::optional<Profile> profile_around(const Plane_3& plane, const Point_3& axis_point,
+                                        bool* encloses = nullptr) const
+  {
+    if (encloses) *encloses = false;
+    if (tree_.empty()) return std::nullopt;
+    const Point_3 center = gt_.construct_projected_point_3_object()(plane, axis_point);
+    const internal::Plane_frame frame(internal::to_array(plane.orthogonal_vector()));
+    const internal::Vec3 c = internal::to_array(center);
+
+    constexpr int directions = 8;
+    std::optional<Profile> nearest;
+    double nearest_distance = std::numeric_limits<double>::infinity();
+    bool nearest_encloses = false;
+    std::unordered_set<std::size_t> faces_seen;
+    for (int k = 0; k < directions; ++k) {
+      const double angle = 2. * 3.14159265358979323846 * k / directions;
+      const internal::Vec3 d = internal::add(internal::scale(frame.u, std::cos(angle)),
+                                             internal::scale(frame.v, std::sin(angle)));
+      const auto hit = tree_.first_intersection(
+          typename Geom_traits::Ray_3(center, Vector_3(d[0], d[1], d[2])));
+      if (!hit) continue;
+      const Point_3* hit_point = boost::get<Point_3>(&hit->first);
+      const Point_3 start = hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hit->first).source();
+      if (faces_seen.count(get(face_index_, hit->second))) continue;
+      std::optional<Profile> profile = profile_from(plane, start, hit->second);
+      if (!profile) continue;
+      for (face_descriptor f : profile->faces) faces_seen.insert(get(face_index_, f));
+      const double distance = internal::norm(internal::sub(internal::to_array(start), c));
+      const bool around = profile->closed && internal::winding_number(*profile, frame, c) != 0;
+      const bool better = (around && !nearest_encloses) ||
+                          (around == nearest_encloses && distance < nearest_distance);
+      if (better) {
+        nearest = std::move(profile);
+        nearest_distance = distance;
+        nearest_encloses = around;
+      }
+      // The first hit along any ray is on the innermost loop that encloses the point, if
+      // that loop encloses it at all.
+      if (k == 0 && around) break;
+    }
+    if (encloses) *encloses = nearest_encloses;
+    return nearest;
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+  const TriangleMesh& mesh() const { return tm_; }
+  const Vertex_point_map& vertex_point_map() const { return vpm_; }
+  const Geom_traits& geom_traits() const { return gt_; }
+  const AABB_tree& aabb_tree() const { return tree_; }
+  /// @}
+
+private:
+  Walker make_walker(const Plane_3& plane) const
+  {
+    return Walker(tm_, vpm_, gt_, plane, face_index_);
+  }
+
+  // The segments that lie in face f: its own crossing, and its edges on the plane.
+  std::vector<Segment> segments_of_face(const Walker& walker, face_descriptor f) const
+  {
+    std::vector<Segment> segments;
+    if (std::optional<Segment> s = walker.face_segment(f)) segments.push_back(*s);
+    for (auto h : halfedges_around_face(halfedge(f, tm_), tm_))
+      if (std::optional<Segment> s = walker.edge_segment(edge(h, tm_))) segments.push_back(*s);
+    return segments;
+  }
+
+  // The profile through the segment nearest to `point` among those of the faces around
+  // the vertices of `hint`; failing that, among all the faces the plane crosses.
+  std::optional<Profile> profile_from(const Plane_3& plane, const Point_3& point, face_descriptor hint) const
+  {
+    const Walker walker = make_walker(plane);
+    std::vector<face_descriptor> near_faces;
+    for (auto h : halfedges_around_face(halfedge(hint, tm_), tm_))
+      for (face_descriptor f : faces_around_target(h, tm_))
+        if (f != boost::graph_traits<TriangleMesh>::null_face()) near_faces.push_back(f);
+    std::optional<Segment> start = nearest_segment(walker, near_faces, point);
+    if (!start) {
+      std::vector<face_descriptor> crossed;
+      tree_.all_intersected_primitives(plane, std::back_inserter(crossed));
+      start = nearest_segment(walker, crossed, point);
+    }
+    if (!start) return std::nullopt;
+    std::unordered_set<std::size_t> visited;
+    return walker.walk(*start, visited);
+  }
+
+  std::optional<Segment> nearest_segment(const Walker& walker, const std::vector<face_descriptor>& candidates,
+                                         const Point_3& point) const
+  {
+    std::optional<Segment> best;
+    double best_distance = std::numeric_limits<double>::infinity();
+    std::size_t best_id = 0;
+    const internal::Vec3 p = internal::to_array(point);
+    for (face_descriptor f : candidates) {
+      for (const Segment& s : segments_of_face(walker, f)) {
+        const double d = internal::squared_distance_to_segment(
+            p, internal::to_array(walker.point(s.source)), internal::to_array(walker.point(s.target)));
+        // Ties go to the smallest id, so that the start does not depend on the order.
+        if (d < best_distance || (d == best_distance && walker.id(s) < best_id)) {
+          best = s;
+          best_distance = d;
+          best_id = walker.id(s);
+        }
+      }
+    }
+    return best;
+  }
+
+  const TriangleMesh& tm_;
+  Vertex_point_map vpm_;
+  Geom_traits gt_;
+  Face_index_map face_index_;
+  AABB_tree tree_;
+};
+
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_PROFILE_SLICER_H

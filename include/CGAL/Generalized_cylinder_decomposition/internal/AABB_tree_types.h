@@ -1,0 +1,41 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_AABB_TREE_TYPES_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_AABB_TREE_TYPES_H
+
+// The one place that knows the names of the AABB tree classes, which CGAL 6 renamed.
+
+#include <CGAL/version.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_tree.h>
+
+#if CGAL_VERSION_NR >= 1060000000
+#include <CGAL/AABB_traits_3.h>
+#else
+#include <CGAL/AABB_traits.h>
+#endif
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+template <class TriangleMesh, class VertexPointMap, class GeomTraits>
+struct Face_tree_types
+{
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
+#if CGAL_VERSION_NR >= 1060000000
+  using Traits = CGAL::AABB_traits_3<GeomTraits, Primitive>;
+#else
+  using Traits = CGAL::AABB_traits<GeomTraits, Primitive>;
+#endif
+  using Tree = CGAL::AABB_tree<Traits>;
+};
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_AABB_TREE_TYPES_H

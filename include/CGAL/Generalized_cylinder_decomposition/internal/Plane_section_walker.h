@@ -1,0 +1,336 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PLANE_SECTION_WALKER_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PLANE_SECTION_WALKER_H
+
+// The intersection of a plane with a triangle mesh, as directed segments that are
+// followed from face to face. The side of every vertex is decided by the traits'
+// exact predicate, so two faces that share an edge or a vertex always agree on where
+// the section crosses it, and profiles close where the surface closes.
+//
+// A segment is either the crossing of one face (from the place where the face's
+// boundary goes from the positive to the negative side, to the place where it comes
+// back), or an edge that lies on the plane and on the boundary of what the plane cuts.
+// Directed so, segments follow the surface orientation: a closed outward oriented
+// surface gives profiles counterclockwise about the plane normal.
+
+#include <CGAL/Generalized_cylinder_decomposition/Profile.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/enum.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+template <class TriangleMesh, class VertexPointMap, class GeomTraits, class FaceIndexMap>
+class Plane_section_walker
+{
+public:
+  using Graph_traits = boost::graph_traits<TriangleMesh>;
+  using vertex_descriptor = typename Graph_traits::vertex_descriptor;
+  using halfedge_descriptor = typename Graph_traits::halfedge_descriptor;
+  using edge_descriptor = typename Graph_traits::edge_descriptor;
+  using face_descriptor = typename Graph_traits::face_descriptor;
+  using Point_3 = typename GeomTraits::Point_3;
+  using Plane_3 = typename GeomTraits::Plane_3;
+  using Profile_type = Profile<Point_3, face_descriptor>;
+
+  // A place the section passes: a vertex on the plane, or the crossing of an edge whose
+  // ends are strictly on both sides (then `halfedge` is the halfedge of the segment's face).
+  struct Node
+  {
+    vertex_descriptor vertex = Graph_traits::null_vertex();
+    halfedge_descriptor halfedge = Graph_traits::null_halfedge();
+    bool is_vertex() const { return vertex != Graph_traits::null_vertex(); }
+  };
+
+  struct Segment
+  {
+    face_descriptor face = Graph_traits::null_face();
+    // For a segment along an edge on the plane: its halfedge, directed as the segment.
+    halfedge_descriptor along = Graph_traits::null_halfedge();
+    Node source, target;
+    bool is_on_edge() const { return along != Graph_traits::null_halfedge(); }
+  };
+
+  // The face index map must be initialized; it is taken once by the caller, so that a
+  // section costs nothing in proportion to the size of the mesh.
+  Plane_section_walker(const TriangleMesh& tm, const VertexPointMap& vpm, const GeomTraits& gt,
+                       const Plane_3& plane, const FaceIndexMap& face_index)
+    : tm_(tm), vpm_(vpm), gt_(gt), plane_(plane), face_index_(face_index)
+  {
+    const double a = CGAL::to_double(plane.a()), b = CGAL::to_double(plane.b());
+    const double c = CGAL::to_double(plane.c()), d = CGAL::to_double(plane.d());
+    plane_coefficients_ = {a, b, c, d};
+  }
+
+  Oriented_side side(vertex_descriptor v) const
+  {
+    return gt_.oriented_side_3_object()(plane_, get(vpm_, v));
+  }
+
+  // The segment that the plane cuts in the interior of `f`, if any.
+  std::optional<Segment> face_segment(face_descriptor f) const
+  {
+    const halfedge_descriptor h0 = halfedge(f, tm_);
+    const std::array<halfedge_descriptor, 3> h = {h0, next(h0, tm_), next(next(h0, tm_), tm_)};
+    // sign[i]: side of target(h[i]); h[i] goes from target(h[i-1]) to target(h[i]).
+    std::array<Oriented_side, 3> sign;
+    int zeros = 0;
+    for (int i = 0; i < 3; ++i) {
+      sign[i] = side(target(h[i], tm_));
+      zeros += sign[i] == ON_ORIENTED_BOUNDARY;
+    }
+    if (zeros >= 2) return std::nullopt;
+    Segment segment;
+    segment.face = f;
+    bool has_source = false, has_target = false;
+    for (int i = 0; i < 3; ++i) {
+      const Oriented_side before = sign[(i + 2) % 3];
+      const Oriented_side here = sign[i];
+      if (here == ON_ORIENTED_BOUNDARY) {
+        // Through the vertex target(h[i]): look at the vertices on both sides of it.
+        const Oriented_side after = sign[(i + 1) % 3];
+        if (before == ON_POSITIVE_SIDE && after == ON_NEGATIVE_SIDE) {
+          segment.source.vertex = target(h[i], tm_);
+          segment.source.halfedge = h[i];
+          has_source = true;
+        } else if (before == ON_NEGATIVE_SIDE && after == ON_POSITIVE_SIDE) {
+          segment.target.vertex = target(h[i], tm_);
+          segment.target.halfedge = h[i];
+          has_target = true;
+        }
+      } else if (before == ON_POSITIVE_SIDE && here == ON_NEGATIVE_SIDE) {
+        segment.source.halfedge = h[i];
+        has_source = true;
+      } else if (before == ON_NEGATIVE_SIDE && here == ON_POSITIVE_SIDE) {
+        segment.target.halfedge = h[i];
+        has_target = true;
+      }
+    }
+    if (!has_source || !has_target) return std::nullopt;
+    return segment;
+  }
+
+  // The segment along edge `e` when both its ends are on the plane and the edge bounds
+  // what the plane cuts: the faces on its two sides are on opposite sides of the plane,
+  // or one of them lies in the plane, or the edge is on the border of the mesh.
+  std::optional<Segment> edge_segment(edge_descriptor e) const
+  {
+    const halfedge_descriptor h = canonical_halfedge(e);
+    if (side(source(h, tm_)) != ON_ORIENTED_BOUNDARY || side(target(h, tm_)) != ON_ORIENTED_BOUNDARY)
+      return std::nullopt;
+    const halfedge_descriptor o = opposite(h, tm_);
+    const std::optional<Oriented_side> apex_h = apex_side(h), apex_o = apex_side(o);
+    const bool coplanar_h = apex_h && *apex_h == ON_ORIENTED_BOUNDARY;
+    const bool coplanar_o = apex_o && *apex_o == ON_ORIENTED_BOUNDARY;
+    if (!apex_h && !apex_o) return std::nullopt;
+    if (coplanar_h && coplanar_o) return std::nullopt;
+    if (apex_h && apex_o && !coplanar_h && !coplanar_o && *apex_h == *apex_o) return std::nullopt;
+    if ((!apex_h && coplanar_o) || (!apex_o && coplanar_h)) {
+      // A face in the plane on the border: the border edge is the section.
+      return along_halfedge(coplanar_h ? h : o, coplanar_h ? face(h, tm_) : face(o, tm_));
+    }
+    // The face that is cut on one side decides the direction: along its halfedge when
+    // its apex is on the positive side, against it otherwise.
+    const halfedge_descriptor decider = (apex_h && !coplanar_h) ? h : o;
+    const bool positive = *apex_side(decider) == ON_POSITIVE_SIDE;
+    const halfedge_descriptor direction = positive ? decider : opposite(decider, tm_);
+    return along_halfedge(direction, face(decider, tm_));
+  }
+
+  // The segment that follows `segment` (forward) or precedes it, if the section goes on.
+  std::optional<Segment> adjacent(const Segment& segment, bool forward) const
+  {
+    const Node& node = forward ? segment.target : segment.source;
+    if (!node.is_vertex()) {
+      const face_descriptor f = face(opposite(node.halfedge, tm_), tm_);
+      if (f == Graph_traits::null_face()) return std::nullopt;
+      std::optional<Segment> other = face_segment(f);
+      if (!other) return std::nullopt;
+      const Node& joined = forward ? other->source : other->target;
+      if (joined.is_vertex() || edge(joined.halfedge, tm_) != edge(node.halfedge, tm_)) return std::nullopt;
+      return other;
+    }
+    return adjacent_at_vertex(segment, node.vertex, forward);
+  }
+
+  // Index of a segment among all the possible segments of the mesh: a face's crossing
+  // by the face, an edge on the plane by its place in the face it was given. Edge
+  // indices are not used, since not every mesh type provides them.
+  std::size_t id(const Segment& segment) const
+  {
+    const std::size_t f = get(face_index_, segment.face);
+    if (!segment.is_on_edge()) return f;
+    std::size_t position = 0;
+    for (halfedge_descriptor h : halfedges_around_face(halfedge(segment.face, tm_), tm_)) {
+      if (edge(h, tm_) == edge(segment.along, tm_)) break;
+      ++position;
+    }
+    return num_faces(tm_) + 3 * f + position;
+  }
+
+  Point_3 point(const Node& node) const
+  {
+    if (node.is_vertex()) return get(vpm_, node.vertex);
+    // Computed from the edge's canonical halfedge, so that both faces give the same point.
+    const halfedge_descriptor h = canonical_halfedge(edge(node.halfedge, tm_));
+    const Point_3& a = get(vpm_, source(h, tm_));
+    const Point_3& b = get(vpm_, target(h, tm_));
+    const double da = signed_value(a), db = signed_value(b);
+    const double t = (da == db) ? 0.5 : std::clamp(da / (da - db), 0., 1.);
+    return gt_.construct_translated_point_3_object()(
+        a, gt_.construct_scaled_vector_3_object()(gt_.construct_vector_3_object()(a, b), t));
+  }
+
+  // Follows the section both ways from `start` into a profile; `visited` collects the
+  // ids of the segments used.
+  Profile_type walk(const Segment& start, std::unordered_set<std::size_t>& visited) const
+  {
+    std::vector<Segment> forward_path{start};
+    visited.insert(id(start));
+    bool closed = false;
+    for (std::optional<Segment> s = adjacent(start, true); s; s = adjacent(*s, true)) {
+      if (id(*s) == id(start)) { closed = true; break; }
+      if (!visited.insert(id(*s)).second) break;
+      forward_path.push_back(*s);
+    }
+    std::vector<Segment> backward_path;
+    if (!closed) {
+      for (std::optional<Segment> s = adjacent(start, false); s; s = adjacent(*s, false)) {
+        if (!visited.insert(id(*s)).second) break;
+        backward_path.push_back(*s);
+      }
+    }
+    std::reverse(backward_path.begin(), backward_path.end());
+    backward_path.insert(backward_path.end(), forward_path.begin(), forward_path.end());
+    return to_profile(backward_path, closed);
+  }
+
+  double signed_value(const Point_3& p) const
+  {
+    return plane_coefficients_[0] * CGAL::to_double(p.x()) + plane_coefficients_[1] * CGAL::to_double(p.y()) +
+           plane_coefficients_[2] * CGAL::to_double(p.z()) + plane_coefficients_[3];
+  }
+
+  const TriangleMesh& mesh() const { return tm_; }
+
+private:
+  // One halfedge of `e` chosen by the faces' indices: `halfedge(e, tm)` may return either
+  // of the two, depending on how the edge descriptor was made (it does with Surface_mesh).
+  halfedge_descriptor canonical_halfedge(edge_descriptor e) const
+  {
+    const halfedge_descriptor h = halfedge(e, tm_), o = opposite(h, tm_);
+    if (is_border(h, tm_)) return o;
+    if (is_border(o, tm_)) return h;
+    return get(face_index_, face(h, tm_)) < get(face_index_, face(o, tm_)) ? h : o;
+  }
+
+  // Side of the vertex opposite to `h` in its face; none on the border.
+  std::optional<Oriented_side> apex_side(halfedge_descriptor h) const
+  {
+    if (is_border(h, tm_)) return std::nullopt;
+    return side(target(next(h, tm_), tm_));
+  }
+
+  Segment along_halfedge(halfedge_descriptor h, face_descriptor f) const
+  {
+    Segment segment;
+    segment.face = f;
+    segment.along = h;
+    segment.source.vertex = source(h, tm_);
+    segment.source.halfedge = opposite(h, tm_);
+    segment.target.vertex = target(h, tm_);
+    segment.target.halfedge = h;
+    return segment;
+  }
+
+  // Around a vertex on the plane, the segments that leave it (forward) or reach it are
+  // searched in the rotation order of the faces and edges around it, starting from the
+  // current segment: forward one way, backward the other, so that both walks pair the
+  // same segments even where the section touches itself at the vertex.
+  std::optional<Segment> adjacent_at_vertex(const Segment& segment, vertex_descriptor v, bool forward) const
+  {
+    const halfedge_descriptor start = segment.is_on_edge()
+                                          ? (forward ? segment.along : opposite(segment.along, tm_))
+                                          : halfedge_to(v, segment.face);
+    // The faces and edges around v in rotation order: edge(h0), face(h0), edge(h1), ...
+    std::vector<std::pair<bool, halfedge_descriptor>> around;  // (is the face, halfedge)
+    for (halfedge_descriptor h : halfedges_around_target(start, tm_)) {
+      around.emplace_back(false, h);
+      around.emplace_back(true, h);
+    }
+    const std::size_t n = around.size();
+    const std::size_t current = segment.is_on_edge() ? 0 : 1;
+    for (std::size_t step = 1; step < n; ++step) {
+      const std::size_t k = forward ? (current + step) % n : (current + n - step) % n;
+      std::optional<Segment> candidate;
+      if (around[k].first) {
+        const face_descriptor f = face(around[k].second, tm_);
+        if (f != Graph_traits::null_face()) candidate = face_segment(f);
+      } else {
+        candidate = edge_segment(edge(around[k].second, tm_));
+      }
+      if (!candidate || id(*candidate) == id(segment)) continue;
+      const Node& joined = forward ? candidate->source : candidate->target;
+      if (joined.is_vertex() && joined.vertex == v) return candidate;
+    }
+    return std::nullopt;
+  }
+
+  halfedge_descriptor halfedge_to(vertex_descriptor v, face_descriptor f) const
+  {
+    for (halfedge_descriptor h : halfedges_around_face(halfedge(f, tm_), tm_))
+      if (target(h, tm_) == v) return h;
+    return halfedge(f, tm_);
+  }
+
+  // The points of the path, without its zero-length segments (where the plane passes a
+  // hair away from a vertex, two crossings may round to the same point).
+  Profile_type to_profile(const std::vector<Segment>& path, bool closed) const
+  {
+    std::vector<Point_3> points;
+    for (const Segment& s : path) points.push_back(point(s.source));
+    if (!closed) points.push_back(point(path.back().target));
+    Profile_type profile;
+    profile.closed = closed;
+    const std::size_t n = points.size();
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      if (points[i] == points[closed ? (i + 1) % n : i + 1]) continue;
+      profile.points.push_back(points[i]);
+      profile.faces.push_back(path[i].face);
+    }
+    if (!closed) profile.points.push_back(points.back());
+    if (closed && profile.points.size() < 3) {
+      profile.closed = false;
+      profile.faces.resize(profile.points.empty() ? 0 : profile.points.size() - 1);
+    }
+    return profile;
+  }
+
+  const TriangleMesh& tm_;
+  VertexPointMap vpm_;
+  const GeomTraits& gt_;
+  Plane_3 plane_;
+  std::array<double, 4> plane_coefficients_;
+  FaceIndexMap face_index_;
+};
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PLANE_SECTION_WALKER_H

@@ -1,0 +1,5 @@
+# A static library, so that CGAL's corefinement is compiled once for every program that
+# needs the shapes.
+add_library(gcd_synthetic_shapes STATIC Synthetic_shapes.cpp)
+target_include_directories(gcd_synthetic_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gcd_synthetic_shapes PUBLIC CGAL::CGAL PRIVATE gcd_warnings)

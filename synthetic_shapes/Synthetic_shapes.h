@@ -1,0 +1,138 @@
+// Synthetic shapes with ground truth, shared by the tests, the benchmarks and the
+// examples of the Generalized_cylinder_decomposition package.
+//
+// Every shape is a closed, outward-oriented, manifold triangle mesh made of one or more
+// generalized cylinders: a 2D profile swept along a 3D axis. Shapes of several parts are
+// joined by CGAL's corefinement, and each face of the result keeps the index of the part
+// whose surface it lies on, in the face property map "f:part".
+//
+// This library is a test fixture, not part of the package's API.
+
+#ifndef GCD_SYNTHETIC_SHAPES_H
+#define GCD_SYNTHETIC_SHAPES_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace Synthetic_shapes {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point_2 = Kernel::Point_2;
+using Point_3 = Kernel::Point_3;
+using Vector_3 = Kernel::Vector_3;
+using Mesh = CGAL::Surface_mesh<Point_3>;
+using face_descriptor = Mesh::Face_index;
+
+/// Name of the face property that holds the ground-truth part of a face.
+inline const std::string& part_property_name()
+{
+  static const std::string name = "f:part";
+  return name;
+}
+
+/// A closed planar curve around the origin, as a function of the curve parameter
+/// `s` in [0, 1) and of the axis parameter `t` in [0, 1] (so that it may vary along the
+/// axis). It must be star-shaped with respect to the origin: caps are fans from there.
+struct Profile_curve
+{
+  std::function<Point_2(double s, double t)> point;
+  /// Parameters that must be vertices of the swept mesh (corners of a polygon), sorted.
+  std::vector<double> corners;
+};
+
+Profile_curve circle(double radius);
+Profile_curve ellipse(double semi_axis_u, double semi_axis_v);
+/// Non-convex star with `tips` points, alternating between the two radii.
+Profile_curve star(std::size_t tips, double inner_radius, double outer_radius);
+/// Axis-aligned rectangle centred on the origin.
+Profile_curve rectangle(double width, double height);
+/// A circle whose radius is `radius(t)` along the axis.
+Profile_curve circle_with_radius(std::function<double(double)> radius);
+
+/// A regular 3D curve, as a function of its parameter `t` in [0, 1].
+struct Axis_curve
+{
+  std::function<Point_3(double t)> point;
+};
+
+Axis_curve straight_axis(const Point_3& start, const Point_3& end);
+/// Arc of the circle of centre `center` in the plane spanned by the orthonormal
+/// `u`, `v`, from angle `start_angle` to `end_angle` (radians).
+Axis_curve circular_arc_axis(const Point_3& center, double radius, const Vector_3& u,
+                             const Vector_3& v, double start_angle, double end_angle);
+/// Helix around the z axis through the origin.
+Axis_curve helix_axis(double radius, double pitch, double turns);
+/// Centripetal Catmull-Rom spline through the control points (at least two).
+Axis_curve spline_axis(const std::vector<Point_3>& control_points);
+
+struct Sweep_options
+{
+  /// Number of vertices around every ring.
+  std::size_t vertices_around = 48;
+  /// Number of rings along the axis; 0 chooses it so that triangles are close to
+  /// equilateral.
+  std::size_t rings_along = 0;
+  /// Close both ends with a fan of triangles.
+  bool capped = true;
+  /// Rotation of the profile about the axis from start to end (radians).
+  double twist = 0.;
+};
+
+/// The profile swept along the axis with rotation-minimizing frames. The result is
+/// outward oriented. With `capped`, it is closed.
+Mesh sweep(const Profile_curve& profile, const Axis_curve& axis,
+           const Sweep_options& options = Sweep_options());
+
+/// A mesh with the ground-truth part of each face in the property "f:part".
+struct Labeled_shape
+{
+  std::string name;
+  Mesh mesh;
+  std::vector<std::string> part_names;
+  /// Number of parts a generalized cylinder decomposition is expected to find; for an
+  /// overlapping cover, see `expected_overlapping_parts`.
+  std::size_t expected_parts = 1;
+  std::size_t expected_overlapping_parts = 1;
+
+  std::size_t part_of(face_descriptor f) const;
+};
+
+/// A single part.
+Labeled_shape single_part(const std::string& name, Mesh mesh);
+
+/// Union of closed parts by corefinement; every face of the result keeps the index of
+/// the part it comes from. Throws `std::runtime_error` if CGAL cannot compute a union.
+Labeled_shape union_of_parts(const std::string& name, std::vector<Mesh> parts,
+                             std::vector<std::string> part_names);
+
+// -- The catalogue -------------------------------------------------------------------
+// Sizes: every shape fits in a box of diagonal about 1 to 3; none is normalized.
+
+Labeled_shape straight_tube(std::size_t vertices_around = 48);
+/// A tube of fixed length whose axis is a circular arc of `bend_angle` radians.
+Labeled_shape bent_tube(double bend_angle, std::size_t vertices_around = 48);
+Labeled_shape quarter_torus();
+Labeled_shape helix_tube();
+Labeled_shape spline_tube();
+Labeled_shape cone();
+Labeled_shape vase();
+Labeled_shape ellipse_tube();
+Labeled_shape star_extrusion();
+Labeled_shape flat_box();
+Labeled_shape t_junction();
+Labeled_shape x_junction();
+Labeled_shape y_junction();
+Labeled_shape four_legged_animal();
+Labeled_shape table();
+
+/// Every shape of the catalogue, in the order above (bent tube at 90 degrees).
+std::vector<Labeled_shape> catalogue();
+
+}  // namespace Synthetic_shapes
+
+#endif  // GCD_SYNTHETIC_SHAPES_H

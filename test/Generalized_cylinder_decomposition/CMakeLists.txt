@@ -1,0 +1,12 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Few executables, each one focused: CGAL translation units compile slowly.
+function(gcd_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Generalized_cylinder_decomposition gcd_synthetic_shapes
+                                        gcd_warnings GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+endfunction()
+
+gcd_add_test(test_profile_slicer)

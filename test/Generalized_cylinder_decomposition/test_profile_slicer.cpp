@@ -1,0 +1,285 @@
+// Tests of Profile_slicer: closed, open and degenerate cross-sections.
+
+#include "Synthetic_shapes.h"
+
+#include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <tuple>
+#include <vector>
+
+namespace {
+
+namespace GCD = CGAL::Generalized_cylinder_decomposition;
+using Synthetic_shapes::Kernel;
+using Synthetic_shapes::Mesh;
+using Point_3 = Kernel::Point_3;
+using Plane_3 = Kernel::Plane_3;
+using Slicer = GCD::Profile_slicer<Mesh>;
+using Profile = Slicer::Profile;
+
+constexpr double pi = 3.14159265358979323846;
+
+// Checks what every profile must satisfy: one face per segment, consecutive points
+// distinct, no point repeated, every point on the plane and every segment in its face.
+void expect_well_formed(const Profile& profile, const Mesh& mesh, const Plane_3& plane)
+{
+  ASSERT_FALSE(profile.points.empty());
+  EXPECT_EQ(profile.number_of_segments(), profile.closed ? profile.points.size() : profile.points.size() - 1);
+  std::set<std::tuple<double, double, double>> distinct;
+  for (const Point_3& p : profile.points) distinct.emplace(p.x(), p.y(), p.z());
+  EXPECT_EQ(distinct.size(), profile.points.size()) << "a point is repeated";
+  const double normal_length = std::sqrt(plane.orthogonal_vector().squared_length());
+  for (std::size_t i = 0; i < profile.number_of_segments(); ++i) {
+    const Point_3& a = profile.points[i];
+    const Point_3& b = profile.segment_target(i);
+    EXPECT_NE(a, b);
+    const double distance_to_plane = std::abs(plane.a() * a.x() + plane.b() * a.y() + plane.c() * a.z() + plane.d());
+    EXPECT_LT(distance_to_plane / normal_length, 1e-12);
+    const auto h = mesh.halfedge(profile.faces[i]);
+    const Kernel::Triangle_3 triangle(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                      mesh.point(mesh.target(mesh.next(h))));
+    EXPECT_LT(CGAL::squared_distance(CGAL::midpoint(a, b), triangle), 1e-24) << "segment " << i << " off its face";
+  }
+}
+
+std::vector<Profile> all_profiles(const Slicer& slicer, const Plane_3& plane)
+{
+  std::vector<Profile> profiles;
+  slicer.all_profiles(plane, std::back_inserter(profiles));
+  return profiles;
+}
+
+double regular_polygon_perimeter(double radius, std::size_t sides)
+{
+  return 2. * double(sides) * radius * std::sin(pi / double(sides));
+}
+
+double signed_area_about_z(const Profile& profile)
+{
+  double area = 0.;
+  for (std::size_t i = 0; i < profile.points.size(); ++i) {
+    const Point_3& a = profile.points[i];
+    const Point_3& b = profile.points[(i + 1) % profile.points.size()];
+    area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+  }
+  return area;
+}
+
+class Cylinder_slicing : public ::testing::Test
+{
+protected:
+  Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::straight_tube(64);
+  Slicer slicer{shape.mesh};
+};
+
+TEST_F(Cylinder_slicing, GenericPlaneGivesOneClosedPolygon)
+{
+  const Plane_3 plane(0, 0, 1, -0.4321);
+  const std::vector<Profile> profiles = all_profiles(slicer, plane);
+  ASSERT_EQ(profiles.size(), 1u);
+  const Profile& profile = profiles[0];
+  EXPECT_TRUE(profile.closed);
+  expect_well_formed(profile, shape.mesh, plane);
+  const double polygon = regular_polygon_perimeter(0.1, 64);
+  EXPECT_NEAR(profile.length(), polygon, 0.005 * polygon);
+  EXPECT_GT(signed_area_about_z(profile), 0.) << "profiles turn counterclockwise about the plane normal";
+}
+
+TEST_F(Cylinder_slicing, PlaneThroughARingOfVertices)
+{
+  // A ring of vertices lies exactly on a horizontal plane: the profile is made of the
+  // ring's edges, one point per vertex.
+  const double z = shape.mesh.point(*std::next(shape.mesh.vertices().begin(), 64 * 5)).z();
+  const Plane_3 plane(0, 0, 1, -z);
+  const std::vector<Profile> profiles = all_profiles(slicer, plane);
+  ASSERT_EQ(profiles.size(), 1u);
+  EXPECT_TRUE(profiles[0].closed);
+  EXPECT_EQ(profiles[0].points.size(), 64u);
+  expect_well_formed(profiles[0], shape.mesh, plane);
+  EXPECT_NEAR(profiles[0].length(), regular_polygon_perimeter(0.1, 64), 1e-12);
+}
+
+TEST_F(Cylinder_slicing, PlaneAlongEdges)
+{
+  // y = 0 contains two lines of vertical edges and the cap edges from the centres: the
+  // profile is the rectangle of the tube's outline, through both caps.
+  const Plane_3 plane(0, 1, 0, 0);
+  const std::vector<Profile> profiles = all_profiles(slicer, plane);
+  ASSERT_EQ(profiles.size(), 1u);
+  EXPECT_TRUE(profiles[0].closed);
+  expect_well_formed(profiles[0], shape.mesh, plane);
+  EXPECT_NEAR(profiles[0].length(), 2. * 1. + 4. * 0.1, 1e-9);
+}
+
+TEST_F(Cylinder_slicing, PlaneContainingTheCapFaces)
+{
+  // The top cap lies in z = 1: the profile is the boundary of the cap, its rim.
+  const Plane_3 plane(0, 0, 1, -1);
+  const std::vector<Profile> profiles = all_profiles(slicer, plane);
+  ASSERT_EQ(profiles.size(), 1u);
+  EXPECT_TRUE(profiles[0].closed);
+  EXPECT_EQ(profiles[0].points.size(), 64u);
+  expect_well_formed(profiles[0], shape.mesh, plane);
+}
+
+TEST_F(Cylinder_slicing, PlaneThroughOneVertexAtAnAngle)
+{
+  // A tilted plane through one vertex only.
+  const Point_3 v = shape.mesh.point(*std::next(shape.mesh.vertices().begin(), 64 * 7 + 3));
+  const Plane_3 plane(v, Kernel::Vector_3(0.3, -0.2, 1.));
+  const std::vector<Profile> profiles = all_profiles(slicer, plane);
+  ASSERT_EQ(profiles.size(), 1u);
+  EXPECT_TRUE(profiles[0].closed);
+  expect_well_formed(profiles[0], shape.mesh, plane);
+}
+
+TEST_F(Cylinder_slicing, ProfileThroughAPointOnTheSurface)
+{
+  const Plane_3 plane(0, 0, 1, -0.25);
+  const std::optional<Profile> profile = slicer.profile_through(plane, Point_3(0.1, 0., 0.25));
+  ASSERT_TRUE(profile);
+  EXPECT_TRUE(profile->closed);
+  EXPECT_NEAR(profile->length(), regular_polygon_perimeter(0.1, 64), 0.005 * regular_polygon_perimeter(0.1, 64));
+}
+
+TEST_F(Cylinder_slicing, ProfileAroundAnAxisPoint)
+{
+  bool encloses = false;
+  const std::optional<Profile> profile =
+      slicer.profile_around(Plane_3(0, 0, 1, -0.6), Point_3(0.01, -0.02, 0.6), &encloses);
+  ASSERT_TRUE(profile);
+  EXPECT_TRUE(encloses);
+  EXPECT_TRUE(profile->closed);
+}
+
+TEST_F(Cylinder_slicing, PlaneMissingTheMesh)
+{
+  EXPECT_TRUE(all_profiles(slicer, Plane_3(0, 0, 1, -2)).empty());
+  EXPECT_FALSE(slicer.profile_through(Plane_3(0, 0, 1, -2), Point_3(0.1, 0, 0.5)));
+}
+
+TEST(Profile_slicer, OpenTubeGivesOpenProfiles)
+{
+  Synthetic_shapes::Sweep_options options;
+  options.vertices_around = 64;
+  options.capped = false;
+  const Mesh tube = Synthetic_shapes::sweep(Synthetic_shapes::circle(0.1),
+                                            Synthetic_shapes::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)),
+                                            options);
+  const Slicer slicer(tube);
+  // A plane across the tube, perpendicular to it, still closes.
+  const std::vector<Profile> across = all_profiles(slicer, Plane_3(0, 0, 1, -0.5));
+  ASSERT_EQ(across.size(), 1u);
+  EXPECT_TRUE(across[0].closed);
+  // A plane along the tube meets its two borders: two open profiles from rim to rim.
+  const Plane_3 along(0, 1, 0, -0.0123);
+  const std::vector<Profile> profiles = all_profiles(slicer, along);
+  ASSERT_EQ(profiles.size(), 2u);
+  for (const Profile& profile : profiles) {
+    EXPECT_FALSE(profile.closed);
+    expect_well_formed(profile, tube, along);
+    const double z0 = profile.points.front().z(), z1 = profile.points.back().z();
+    EXPECT_NEAR(std::min(z0, z1), 0., 1e-12);
+    EXPECT_NEAR(std::max(z0, z1), 1., 1e-12);
+  }
+  // The same from a point on the surface.
+  const std::optional<Profile> through = slicer.profile_through(along, profiles[0].points[3]);
+  ASSERT_TRUE(through);
+  EXPECT_FALSE(through->closed);
+  EXPECT_NEAR(through->length(), profiles[0].length(), 1e-12);
+}
+
+TEST(Profile_slicer, AroundPicksTheLoopEnclosingTheAxisPoint)
+{
+  // A tube bent into a half torus: the plane x = 0 cuts both arms.
+  const Synthetic_shapes::Labeled_shape u_shape = Synthetic_shapes::bent_tube(pi);
+  const Slicer slicer(u_shape.mesh);
+  const double bend_radius = 1. / pi;
+  const Plane_3 plane(0, 0, 1, -bend_radius / 2);  // across both arms of the U
+  const std::vector<Profile> loops = all_profiles(slicer, plane);
+  ASSERT_EQ(loops.size(), 2u);
+  // The arms cross the plane where the axis angle is 30 and 150 degrees.
+  const double near_arm = bend_radius * (1. - std::cos(pi / 6.));
+  const double far_arm = bend_radius * (1. + std::cos(pi / 6.));
+  for (double arm_x : {near_arm, far_arm}) {
+    const Point_3 axis_point(arm_x, 0.0, bend_radius / 2);
+    bool encloses = false;
+    const std::optional<Profile> profile = slicer.profile_around(plane, axis_point, &encloses);
+    ASSERT_TRUE(profile);
+    EXPECT_TRUE(encloses);
+    double mean_x = 0.;
+    for (const Point_3& p : profile->points) mean_x += p.x() / double(profile->points.size());
+    EXPECT_NEAR(mean_x, arm_x, 0.02);
+  }
+  // An axis point between the arms is enclosed by neither: the nearest loop is given.
+  bool encloses = true;
+  const std::optional<Profile> nearest =
+      slicer.profile_around(plane, Point_3(0.7 * bend_radius, 0, bend_radius / 2), &encloses);
+  ASSERT_TRUE(nearest);
+  EXPECT_FALSE(encloses);
+  double mean_x = 0.;
+  for (const Point_3& p : nearest->points) mean_x += p.x() / double(nearest->points.size());
+  EXPECT_NEAR(mean_x, near_arm, 0.02);
+}
+
+TEST(Profile_slicer, WorksOnPolyhedron)
+{
+  using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::quarter_torus();
+  Polyhedron polyhedron;
+  CGAL::copy_face_graph(shape.mesh, polyhedron);
+  const GCD::Profile_slicer<Polyhedron> polyhedron_slicer(polyhedron);
+  const Slicer mesh_slicer(shape.mesh);
+  const Plane_3 plane(Point_3(0.5 * std::cos(0.3), 0.5 * std::sin(0.3), 0.),
+                      Kernel::Vector_3(-std::sin(0.3), std::cos(0.3), 0.));
+  const Point_3 axis_point(0.5 * std::cos(0.3), 0.5 * std::sin(0.3), 0.);
+  bool encloses = false;
+  const auto a = polyhedron_slicer.profile_around(plane, axis_point, &encloses);
+  ASSERT_TRUE(a);
+  EXPECT_TRUE(encloses);
+  const auto b = mesh_slicer.profile_around(plane, axis_point);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(a->points.size(), b->points.size());
+  EXPECT_NEAR(a->length(), b->length(), 1e-12);
+  EXPECT_NEAR(a->length(), 2 * pi * 0.1, 0.01 * 2 * pi * 0.1);
+}
+
+TEST(Profile_slicer, SameQueryGivesTheSameProfile)
+{
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::four_legged_animal();
+  const Slicer slicer(shape.mesh);
+  const Plane_3 plane(Point_3(0.1, 0.05, 0.), Kernel::Vector_3(1., 0.2, 0.1));
+  const auto first = slicer.profile_around(plane, Point_3(0.1, 0.05, 0.));
+  const auto second = slicer.profile_around(plane, Point_3(0.1, 0.05, 0.));
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(first->points, second->points);
+  EXPECT_EQ(first->faces, second->faces);
+}
+
+TEST(Profile_slicer, EveryProfileOfJunctionsIsWellFormed)
+{
+  // Planes at many positions and angles across shapes made by corefinement, whose
+  // triangles are far from regular.
+  for (const auto& shape : {Synthetic_shapes::t_junction(), Synthetic_shapes::table()}) {
+    const Slicer slicer(shape.mesh);
+    for (int i = 0; i < 20; ++i) {
+      const double angle = 0.37 * i;
+      const Plane_3 plane(Point_3(0.03 * i - 0.3, 0.01 * i, 0.02 * i - 0.2),
+                          Kernel::Vector_3(std::cos(angle), std::sin(angle), 0.5 - 0.05 * i));
+      for (const Profile& profile : all_profiles(slicer, plane)) {
+        EXPECT_TRUE(profile.closed) << shape.name << " plane " << i;
+        expect_well_formed(profile, shape.mesh, plane);
+      }
+    }
+  }
+}
+
+}  // namespace
