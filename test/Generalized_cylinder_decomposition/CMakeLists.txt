@@ -10,3 +10,4 @@ function(gcd_add_test name)
 endfunction()
 
 gcd_add_test(test_profile_slicer)
+gcd_add_test(test_cylindricity_measure)

@@ -1,0 +1,215 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_CYLINDRICITY_MEASURE_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_CYLINDRICITY_MEASURE_H
+
+#include <CGAL/Generalized_cylinder_decomposition/Cross_section.h>
+#include <CGAL/Generalized_cylinder_decomposition/Cylindricity_evaluation.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/axis_sections.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/profile_variation.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/straightness.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+
+/*!
+\ingroup PkgGeneralizedCylinderDecompositionRef
+
+The package's cylindricity measure, the paper's equation (1):
+`cylindricity = Es + alpha * Ev`.
+
+- The straightness `Es = C + sum d_i` is measured by Douglas-Peucker on the axis
+  polyline: while a point of the axis is farther than the tolerance `epsilon` from the
+  current approximation, the farthest is inserted as a control point and its distance
+  `d_i` is added to the description length `C`.
+- The profile variation `Ev = D(c_s, c_e) + sum D(f_i, f'_i)` is measured on dense,
+  uniformly spaced profiles rectified to parallel planes about their centroids, resampled
+  with equal counts: while some profile `f_i` is farther than `epsilon` (Hausdorff
+  distance) from the linear interpolation `f'_i` of the two control profiles around it,
+  matched with the best cyclic index offset, the farthest becomes a control profile.
+
+Lengths are divided by a normalization length (the decomposition uses the bounding-box
+diagonal of the input), so that `C` and `epsilon` are in units of the normalized shape
+and the measure does not depend on the size of the shape, nor on its position or
+orientation.
+
+\cgalModels `CylindricityMeasure`
+
+\tparam GeomTraits a model of `GeneralizedCylinderDecompositionTraits`
+*/
+template <class GeomTraits = Exact_predicates_inexact_constructions_kernel>
+class Cylindricity_measure
+{
+public:
+  /// \name Types
+  /// @{
+  using Geom_traits = GeomTraits;
+  using Point_3 = typename GeomTraits::Point_3;
+  using Section = Cross_section<GeomTraits>;
+  using Evaluation = Cylindricity_evaluation<GeomTraits>;
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /*!
+  \param description_length `C`, the cost of an axis with its two end points (0.1)
+  \param profile_weight `alpha`, the weight of the profile variation (1)
+  \param tolerance `epsilon`, under which a distance needs no control point or profile (0.005)
+  \param samples_per_profile the number of points each rectified profile is resampled with (64)
+  \param profile_spacing the distance between dense profiles along the axis, in
+         normalized units (0.01); an axis gets at least 3 and at most 512 profiles.
+  */
+  explicit Cylindricity_measure(double description_length = 0.1, double profile_weight = 1.,
+                                double tolerance = 0.005, std::size_t samples_per_profile = 64,
+                                double profile_spacing = 0.01)
+    : description_length_(description_length), profile_weight_(profile_weight), tolerance_(tolerance),
+      samples_per_profile_(samples_per_profile), profile_spacing_(profile_spacing)
+  {
+    if (!(description_length >= 0.) || !(profile_weight >= 0.) || !(tolerance > 0.) || samples_per_profile < 3 ||
+        !(profile_spacing > 0.))
+      throw std::invalid_argument("Cylindricity_measure: a parameter is out of its range");
+  }
+  /// @}
+
+  /// \name Evaluation
+  /// @{
+
+  /*!
+  measures the generalized cylinder of `slicer`'s mesh around the polyline `axis`, a
+  range of `Point_3` with at least two distinct points: the dense profiles are cut by
+  planes orthogonal to the axis, each around its axis point. Planes whose profile does not
+  enclose the axis point are skipped; with fewer than two profiles left, the evaluation is
+  not valid and its cylindricity is infinite.
+
+  \tparam Slicer a `Profile_slicer` over a mesh with points of type `Point_3`
+  */
+  template <class Slicer, class PointRange>
+  Evaluation operator()(const Slicer& slicer, const PointRange& axis, double normalization_length) const
+  {
+    check_normalization(normalization_length);
+    std::vector<internal::Vec3> polyline;
+    for (const Point_3& p : axis) polyline.push_back(internal::to_array(p));
+    const std::vector<internal::Axis_sample> samples =
+        internal::resample_axis(polyline, profile_spacing_ * normalization_length, 3, 512);
+    Evaluation evaluation = evaluate_sections(internal::sections_along<Slicer, GeomTraits>(slicer, samples),
+                                              normalization_length);
+    evaluation.axis.assign(axis.begin(), axis.end());
+    finish_straightness(evaluation, normalization_length);
+    return evaluation;
+  }
+
+  /*!
+  measures the generalized cylinder described by `sections`, a range of `Section`
+  ordered along the axis; the axis is the polyline through their axis points.
+  */
+  template <class SectionRange>
+  Evaluation operator()(const SectionRange& sections, double normalization_length = 1.) const
+  {
+    check_normalization(normalization_length);
+    std::vector<Section> copy(sections.begin(), sections.end());
+    Evaluation evaluation = evaluate_sections(std::move(copy), normalization_length);
+    for (const Section& s : evaluation.sections) evaluation.axis.push_back(s.axis_point);
+    finish_straightness(evaluation, normalization_length);
+    return evaluation;
+  }
+
+  /*!
+  returns the straightness `Es` of the polyline `axis` alone, a range of `Point_3`.
+  */
+  template <class PointRange>
+  double straightness(const PointRange& axis, double normalization_length = 1.) const
+  {
+    check_normalization(normalization_length);
+    return internal::straightness(normalized_polyline(axis, normalization_length), description_length_, tolerance_)
+        .value;
+  }
+  /// @}
+
+  /// \name Parameters
+  /// @{
+  double description_length() const { return description_length_; }
+  double profile_weight() const { return profile_weight_; }
+  double tolerance() const { return tolerance_; }
+  std::size_t samples_per_profile() const { return samples_per_profile_; }
+  double profile_spacing() const { return profile_spacing_; }
+  /// @}
+
+private:
+  static void check_normalization(double length)
+  {
+    if (!(length > 0.) || !std::isfinite(length))
+      throw std::invalid_argument("Cylindricity_measure: the normalization length must be positive and finite");
+  }
+
+  template <class PointRange>
+  static std::vector<internal::Vec3> normalized_polyline(const PointRange& axis, double normalization_length)
+  {
+    std::vector<internal::Vec3> polyline;
+    for (const Point_3& p : axis) polyline.push_back(internal::scale(internal::to_array(p), 1. / normalization_length));
+    return polyline;
+  }
+
+  // Ev and the control profiles of `sections`; Es and the total are set afterwards.
+  Evaluation evaluate_sections(std::vector<Section> sections, double normalization_length) const
+  {
+    Evaluation evaluation;
+    evaluation.sections = std::move(sections);
+    if (evaluation.sections.size() < 2) return evaluation;
+    std::vector<internal::Section_points> points;
+    for (const Section& s : evaluation.sections) {
+      internal::Section_points section;
+      section.axis_point = internal::to_array(s.axis_point);
+      section.axis_direction = internal::to_array(s.axis_direction);
+      for (const Point_3& p : s.points) section.points.push_back(internal::to_array(p));
+      section.closed = s.closed;
+      if (section.points.empty()) return evaluation;
+      points.push_back(std::move(section));
+    }
+    const internal::Profile_variation variation =
+        internal::profile_variation(points, samples_per_profile_, tolerance_, normalization_length);
+    evaluation.profile_variation = variation.value;
+    evaluation.control_profiles = variation.control_profiles;
+    for (std::size_t i : variation.control_profiles) {
+      typename Evaluation::Rectified_profile profile;
+      for (const internal::Vec2& q : variation.rectified[i].samples) profile.push_back({q[0], q[1]});
+      evaluation.rectified_control_profiles.push_back(std::move(profile));
+    }
+    evaluation.is_valid = true;
+    return evaluation;
+  }
+
+  void finish_straightness(Evaluation& evaluation, double normalization_length) const
+  {
+    const internal::Straightness es = internal::straightness(normalized_polyline(evaluation.axis, normalization_length),
+                                                             description_length_, tolerance_);
+    evaluation.straightness = es.value;
+    evaluation.axis_control_points = es.control_points;
+    evaluation.cylindricity = evaluation.is_valid
+                                  ? evaluation.straightness + profile_weight_ * evaluation.profile_variation
+                                  : std::numeric_limits<double>::infinity();
+  }
+
+  double description_length_;
+  double profile_weight_;
+  double tolerance_;
+  std::size_t samples_per_profile_;
+  double profile_spacing_;
+};
+
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_CYLINDRICITY_MEASURE_H

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_AXIS_SECTIONS_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_AXIS_SECTIONS_H
+
+// The dense, uniformly spaced cross-sections of a mesh along an axis polyline: the
+// planes orthogonal to the axis at equally spaced points, each cut around its axis point.
+
+#include <CGAL/Generalized_cylinder_decomposition/Cross_section.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+struct Axis_sample
+{
+  Vec3 point;
+  Vec3 tangent;
+};
+
+// `count` points equally spaced by arc length on the polyline, at the middles of equal
+// intervals, with the tangent of the polyline smoothed over the neighbouring samples.
+// The first and last samples stay half an interval inside the ends of the axis: a plane
+// at the very end of a capped part would lie on the cap, and the slightest tilt of the
+// axis would make it cut the cap instead of the rim.
+inline std::vector<Axis_sample> resample_axis(const std::vector<Vec3>& axis, double spacing,
+                                              std::size_t minimum_count, std::size_t maximum_count)
+{
+  std::vector<double> length(axis.size(), 0.);
+  for (std::size_t i = 1; i < axis.size(); ++i) length[i] = length[i - 1] + norm(sub(axis[i], axis[i - 1]));
+  const double total = length.back();
+  if (axis.size() < 2 || total <= 0.) return {};
+  const std::size_t count = std::clamp<std::size_t>(std::size_t(std::ceil(total / spacing)), minimum_count,
+                                                    maximum_count);
+  std::vector<Vec3> points;
+  std::size_t i = 1;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double target = total * (double(k) + 0.5) / double(count);
+    while (i + 1 < axis.size() && length[i] < target) ++i;
+    const double span = length[i] - length[i - 1];
+    const double t = span > 0. ? std::clamp((target - length[i - 1]) / span, 0., 1.) : 0.;
+    points.push_back(lerp(axis[i - 1], axis[i], t));
+  }
+  std::vector<Axis_sample> samples;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec3& before = points[k == 0 ? 0 : k - 1];
+    const Vec3& after = points[k + 1 == count ? k : k + 1];
+    samples.push_back({points[k], normalized(sub(after, before))});
+  }
+  return samples;
+}
+
+// The cross-sections at the samples. A plane whose profile neither encloses its axis
+// point nor is open (cut off by a border) is skipped: it is not a section of this
+// cylinder but of some other part of the shape.
+template <class Slicer, class GeomTraits>
+std::vector<Cross_section<GeomTraits>> sections_along(const Slicer& slicer, const std::vector<Axis_sample>& samples)
+{
+  using Point_3 = typename GeomTraits::Point_3;
+  using Vector_3 = typename GeomTraits::Vector_3;
+  using Plane_3 = typename GeomTraits::Plane_3;
+  std::vector<Cross_section<GeomTraits>> sections;
+  for (const Axis_sample& sample : samples) {
+    const Point_3 p(sample.point[0], sample.point[1], sample.point[2]);
+    const Vector_3 t(sample.tangent[0], sample.tangent[1], sample.tangent[2]);
+    bool encloses = false;
+    const auto profile = slicer.profile_around(Plane_3(p, t), p, &encloses);
+    if (!profile || (profile->closed && !encloses)) continue;
+    sections.push_back(Cross_section<GeomTraits>{p, t, profile->points, profile->closed});
+  }
+  return sections;
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_AXIS_SECTIONS_H

@@ -1,0 +1,312 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PROFILE_VARIATION_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PROFILE_VARIATION_H
+
+// The profile variation term Ev of the paper's equation (4).
+//
+// Profiles are rectified: each is expressed in 2D in its own cutting plane, about its
+// centroid, in a frame carried along the axis by parallel transport, so that a
+// cylinder's profiles coincide whatever the bending of its axis. Each is resampled with
+// the same number of points, starting where the frame's first axis leaves the centroid,
+// so that equal profiles give equal samples. Then, as Douglas-Peucker does for the
+// axis, control profiles are inserted while some profile is farther than the tolerance
+// from the linear interpolation of its two neighbouring control profiles, matched with
+// the best cyclic index offset.
+//
+// Distances between profiles are Hausdorff distances between the samples of one and
+// the polyline of the other (both ways): sample-to-sample distances would add up to half
+// a sample spacing of noise for identical curves sampled with different phases.
+
+#include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+struct Section_points
+{
+  Vec3 axis_point;
+  Vec3 axis_direction;
+  std::vector<Vec3> points;
+  bool closed = true;
+};
+
+struct Rectified_curve
+{
+  std::vector<Vec2> samples;
+  bool closed = true;
+};
+
+struct Profile_variation
+{
+  double value = 0.;
+  std::vector<std::size_t> control_profiles;  // sorted, both ends included
+  std::vector<Rectified_curve> rectified;     // every section, rectified and resampled
+};
+
+// Length-weighted centroid of a polyline (of its segments, not its vertices, so that it
+// does not depend on how densely it is sampled).
+inline Vec3 polyline_centroid(const std::vector<Vec3>& points, bool closed)
+{
+  const std::size_t n = points.size();
+  if (n == 1) return points[0];
+  Vec3 sum{0., 0., 0.};
+  double total = 0.;
+  const std::size_t segments = closed ? n : n - 1;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const Vec3& a = points[i];
+    const Vec3& b = points[(i + 1) % n];
+    const double length = norm(sub(b, a));
+    sum = add(sum, scale(add(a, b), 0.5 * length));
+    total += length;
+  }
+  if (total == 0.) return points[0];
+  return scale(sum, 1. / total);
+}
+
+inline double signed_area(const std::vector<Vec2>& polygon)
+{
+  double area = 0.;
+  for (std::size_t i = 0; i < polygon.size(); ++i) area += cross(polygon[i], polygon[(i + 1) % polygon.size()]);
+  return 0.5 * area;
+}
+
+// Where a closed curve is first met going along +x from the origin: the outermost
+// crossing of the positive x half-axis, as (segment, parameter); else its rightmost point.
+inline std::pair<std::size_t, double> anchor_on_positive_x(const std::vector<Vec2>& curve)
+{
+  const std::size_t n = curve.size();
+  std::pair<std::size_t, double> best{0, 0.};
+  double best_x = -std::numeric_limits<double>::infinity();
+  bool crossing_found = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = curve[i];
+    const Vec2& b = curve[(i + 1) % n];
+    if ((a[1] < 0.) == (b[1] < 0.)) continue;
+    const double t = (a[1] == b[1]) ? 0. : a[1] / (a[1] - b[1]);
+    const double x = a[0] + t * (b[0] - a[0]);
+    if (x > 0. && x > best_x) {
+      best_x = x;
+      best = {i, t};
+      crossing_found = true;
+    }
+  }
+  if (crossing_found) return best;
+  for (std::size_t i = 0; i < n; ++i)
+    if (curve[i][0] > best_x) {
+      best_x = curve[i][0];
+      best = {i, 0.};
+    }
+  return best;
+}
+
+// `count` points equally spaced by arc length along the curve; a closed curve starts at
+// the anchor, an open one at its first point and ends at its last.
+inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, std::size_t count)
+{
+  std::vector<Vec2> path;
+  if (closed) {
+    const auto [segment, t] = anchor_on_positive_x(curve);
+    const std::size_t n = curve.size();
+    const Vec2& a = curve[segment];
+    const Vec2& b = curve[(segment + 1) % n];
+    path.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+    for (std::size_t k = 1; k <= n; ++k) path.push_back(curve[(segment + k) % n]);
+    path.push_back(path.front());
+  } else {
+    path = curve;
+  }
+  std::vector<double> length(path.size(), 0.);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    length[i] = length[i - 1] + std::sqrt(dot(sub(path[i], path[i - 1]), sub(path[i], path[i - 1])));
+  const double total = length.back();
+  std::vector<Vec2> samples;
+  samples.reserve(count);
+  const std::size_t divisions = closed ? count : std::max<std::size_t>(count - 1, 1);
+  std::size_t i = 1;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double target = total * double(k) / double(divisions);
+    while (i + 1 < path.size() && length[i] < target) ++i;
+    const double span = length[i] - length[i - 1];
+    const double t = span > 0. ? std::clamp((target - length[i - 1]) / span, 0., 1.) : 0.;
+    samples.push_back({path[i - 1][0] + t * (path[i][0] - path[i - 1][0]),
+                       path[i - 1][1] + t * (path[i][1] - path[i - 1][1])});
+  }
+  return samples;
+}
+
+// Largest distance from a sample of `from` to the polyline of `to`. The search for the
+// nearest segment starts where the previous sample found it and stops as soon as the
+// sample cannot raise the maximum (Taha and Hanbury's early break): exact, and close to
+// linear for similar curves.
+inline double directed_hausdorff(const Rectified_curve& from, const Rectified_curve& to)
+{
+  const std::size_t n = to.samples.size();
+  const std::size_t segments = to.closed ? n : (n > 1 ? n - 1 : 1);
+  double maximum = 0.;
+  std::size_t hint = 0;
+  for (const Vec2& p : from.samples) {
+    double minimum = std::numeric_limits<double>::infinity();
+    const std::size_t start = hint;
+    for (std::size_t step = 0; step < segments; ++step) {
+      const std::size_t j = (start + step) % segments;
+      const Vec2& a = to.samples[j];
+      const Vec2& b = to.samples[n > 1 ? (j + 1) % n : j];
+      const double d = squared_distance_to_segment(p, a, b);
+      if (d < minimum) {
+        minimum = d;
+        hint = j;
+      }
+      if (minimum <= maximum) break;
+    }
+    maximum = std::max(maximum, minimum);
+  }
+  return std::sqrt(maximum);
+}
+
+inline double hausdorff_distance(const Rectified_curve& a, const Rectified_curve& b)
+{
+  return std::max(directed_hausdorff(a, b), directed_hausdorff(b, a));
+}
+
+// The cyclic offset m minimizing the sum of squared distances from a[k] to b[k + m].
+inline std::size_t best_cyclic_offset(const Rectified_curve& a, const Rectified_curve& b)
+{
+  if (!a.closed || !b.closed || a.samples.size() != b.samples.size()) return 0;
+  const std::size_t n = a.samples.size();
+  std::size_t best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (std::size_t m = 0; m < n; ++m) {
+    double cost = 0.;
+    for (std::size_t k = 0; k < n && cost < best_cost; ++k) {
+      const Vec2 d = sub(a.samples[k], b.samples[(k + m) % n]);
+      cost += dot(d, d);
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = m;
+    }
+  }
+  return best;
+}
+
+inline Rectified_curve interpolate(const Rectified_curve& a, const Rectified_curve& b, std::size_t offset,
+                                   double lambda)
+{
+  Rectified_curve result;
+  result.closed = a.closed && b.closed;
+  const std::size_t n = std::min(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& p = a.samples[k];
+    const Vec2& q = b.samples[(k + offset) % b.samples.size()];
+    result.samples.push_back({(1. - lambda) * p[0] + lambda * q[0], (1. - lambda) * p[1] + lambda * q[1]});
+  }
+  return result;
+}
+
+// The frames carried along the axis: u_0 points from the first profile's centroid to its
+// farthest point (a choice made by the shape, not the coordinate system), then each u_i
+// is u_{i-1} made orthogonal to the next axis direction.
+inline std::vector<Plane_frame> transported_frames(const std::vector<Section_points>& sections,
+                                                   const std::vector<Vec3>& centroids)
+{
+  std::vector<Plane_frame> frames;
+  const Vec3 t0 = normalized(sections[0].axis_direction);
+  Vec3 reference = any_orthogonal(t0);
+  double farthest = 0.;
+  for (const Vec3& p : sections[0].points) {
+    Vec3 d = sub(p, centroids[0]);
+    d = sub(d, scale(t0, dot(d, t0)));
+    if (norm(d) > farthest) {
+      farthest = norm(d);
+      reference = d;
+    }
+  }
+  frames.emplace_back(t0, reference);
+  for (std::size_t i = 1; i < sections.size(); ++i) {
+    const Vec3 t = normalized(sections[i].axis_direction);
+    Vec3 u = sub(frames.back().u, scale(t, dot(frames.back().u, t)));
+    if (norm(u) < 1e-6) u = any_orthogonal(t);
+    frames.emplace_back(t, u);
+  }
+  return frames;
+}
+
+inline std::vector<Rectified_curve> rectify(const std::vector<Section_points>& sections, std::size_t samples,
+                                            double normalization_length)
+{
+  std::vector<Vec3> centroids;
+  for (const Section_points& s : sections) centroids.push_back(polyline_centroid(s.points, s.closed));
+  const std::vector<Plane_frame> frames = transported_frames(sections, centroids);
+  std::vector<Rectified_curve> curves;
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    std::vector<Vec2> curve;
+    for (const Vec3& p : sections[i].points) {
+      const Vec2 q = frames[i].coordinates(p, centroids[i]);
+      curve.push_back({q[0] / normalization_length, q[1] / normalization_length});
+    }
+    if (sections[i].closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
+    curves.push_back({resample(curve, sections[i].closed, samples), sections[i].closed});
+  }
+  return curves;
+}
+
+// Ev for the sections, ordered along the axis, with at least two of them.
+inline Profile_variation profile_variation(const std::vector<Section_points>& sections, std::size_t samples,
+                                           double tolerance, double normalization_length)
+{
+  Profile_variation result;
+  result.rectified = rectify(sections, samples, normalization_length);
+  const std::vector<Rectified_curve>& curves = result.rectified;
+  const std::size_t n = curves.size();
+
+  std::vector<double> arc_length(n, 0.);
+  for (std::size_t i = 1; i < n; ++i)
+    arc_length[i] = arc_length[i - 1] + norm(sub(sections[i].axis_point, sections[i - 1].axis_point));
+
+  result.value = hausdorff_distance(curves.front(), curves.back());
+  result.control_profiles = {0, n - 1};
+  std::vector<std::pair<std::size_t, std::size_t>> pending{{0, n - 1}};
+  while (!pending.empty()) {
+    const auto [first, last] = pending.back();
+    pending.pop_back();
+    if (last <= first + 1) continue;
+    const std::size_t offset = best_cyclic_offset(curves[first], curves[last]);
+    const double span = arc_length[last] - arc_length[first];
+    double worst_error = 0.;
+    std::size_t worst = first;
+    for (std::size_t i = first + 1; i < last; ++i) {
+      const double lambda = span > 0. ? (arc_length[i] - arc_length[first]) / span
+                                      : double(i - first) / double(last - first);
+      const double error = hausdorff_distance(curves[i], interpolate(curves[first], curves[last], offset, lambda));
+      if (error > worst_error) {
+        worst_error = error;
+        worst = i;
+      }
+    }
+    if (worst_error <= tolerance) continue;
+    result.value += worst_error;
+    result.control_profiles.push_back(worst);
+    pending.emplace_back(first, worst);
+    pending.emplace_back(worst, last);
+  }
+  std::sort(result.control_profiles.begin(), result.control_profiles.end());
+  return result;
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PROFILE_VARIATION_H

@@ -1,0 +1,68 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_STRAIGHTNESS_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_STRAIGHTNESS_H
+
+// The straightness term Es of the paper's equation (2): Douglas-Peucker on the axis
+// polyline, each inserted control point adding its distance to the approximation.
+
+#include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+struct Straightness
+{
+  double value = 0.;
+  std::vector<std::size_t> control_points;  // sorted indices, both ends included
+};
+
+// `axis` in normalized units. Es = C + sum of the distances d_i of the inserted points,
+// each d_i the largest distance of the axis to the current polyline, inserted while it
+// exceeds `tolerance`.
+inline Straightness straightness(const std::vector<Vec3>& axis, double description_length, double tolerance)
+{
+  Straightness result;
+  result.value = description_length;
+  if (axis.empty()) return result;
+  result.control_points = {0, axis.size() - 1};
+  std::vector<std::pair<std::size_t, std::size_t>> pending{{0, axis.size() - 1}};
+  while (!pending.empty()) {
+    const auto [first, last] = pending.back();
+    pending.pop_back();
+    double farthest_distance = 0.;
+    std::size_t farthest = first;
+    for (std::size_t i = first + 1; i < last; ++i) {
+      const double d = std::sqrt(squared_distance_to_segment(axis[i], axis[first], axis[last]));
+      if (d > farthest_distance) {
+        farthest_distance = d;
+        farthest = i;
+      }
+    }
+    if (farthest_distance <= tolerance) continue;
+    result.value += farthest_distance;
+    result.control_points.push_back(farthest);
+    pending.emplace_back(first, farthest);
+    pending.emplace_back(farthest, last);
+  }
+  std::sort(result.control_points.begin(), result.control_points.end());
+  result.control_points.erase(std::unique(result.control_points.begin(), result.control_points.end()),
+                              result.control_points.end());
+  return result;
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_STRAIGHTNESS_H

@@ -1,0 +1,284 @@
+// Tests of the default cylindricity measure on shapes whose answer is known.
+
+#include "Synthetic_shapes.h"
+
+#include <CGAL/Generalized_cylinder_decomposition/Cylindricity_measure.h>
+#include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
+
+#include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Polygon_mesh_processing/transform.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+namespace {
+
+namespace GCD = CGAL::Generalized_cylinder_decomposition;
+using Synthetic_shapes::Kernel;
+using Synthetic_shapes::Mesh;
+using Point_3 = Kernel::Point_3;
+using Vector_3 = Kernel::Vector_3;
+using Slicer = GCD::Profile_slicer<Mesh>;
+using Measure = GCD::Cylindricity_measure<Kernel>;
+using Evaluation = Measure::Evaluation;
+
+constexpr double pi = 3.14159265358979323846;
+
+std::vector<Point_3> straight_axis(double length = 1.)
+{
+  return {Point_3(0, 0, 0), Point_3(0, 0, length)};
+}
+
+// The axis of Synthetic_shapes::bent_tube(angle): an arc of length 1 from the origin,
+// leaving it along +z and bending towards +x.
+std::vector<Point_3> arc_axis(double angle, std::size_t points = 201)
+{
+  std::vector<Point_3> axis;
+  for (std::size_t i = 0; i < points; ++i) {
+    const double t = double(i) / double(points - 1);
+    if (angle < 1e-9) {
+      axis.emplace_back(0, 0, t);
+      continue;
+    }
+    const double radius = 1. / angle, theta = angle * t;
+    axis.emplace_back(radius - radius * std::cos(theta), 0, radius * std::sin(theta));
+  }
+  return axis;
+}
+
+Evaluation measure_shape(const Mesh& mesh, const std::vector<Point_3>& axis, const Measure& measure = Measure())
+{
+  const Slicer slicer(mesh);
+  return measure(slicer, axis, 1.);
+}
+
+double relative_difference(double a, double b)
+{
+  return std::abs(a - b) / std::max(std::abs(a), std::abs(b));
+}
+
+TEST(Cylindricity_measure, StraightCylinderIsTheCheapestShape)
+{
+  const Evaluation e = measure_shape(Synthetic_shapes::straight_tube(64).mesh, straight_axis());
+  ASSERT_TRUE(e.is_valid);
+  std::cout << "straight cylinder: Es " << e.straightness << ", Ev " << e.profile_variation << "\n";
+  EXPECT_EQ(e.straightness, 0.1) << "Es must be exactly C";
+  EXPECT_LT(e.profile_variation, 1e-3);
+  EXPECT_EQ(e.control_profiles, (std::vector<std::size_t>{0, e.sections.size() - 1}));
+  EXPECT_EQ(e.axis_control_points, (std::vector<std::size_t>{0, 1}));
+  EXPECT_GE(e.sections.size(), 90u) << "dense profiles every 0.01 along a unit axis";
+  EXPECT_DOUBLE_EQ(e.cylindricity, e.straightness + e.profile_variation);
+}
+
+TEST(Cylindricity_measure, ConeNeedsNoInsertedProfile)
+{
+  const Evaluation e = measure_shape(Synthetic_shapes::cone().mesh, straight_axis());
+  ASSERT_TRUE(e.is_valid);
+  std::cout << "cone: Es " << e.straightness << ", Ev " << e.profile_variation << ", control profiles "
+            << e.control_profiles.size() << "\n";
+  ASSERT_EQ(e.control_profiles.size(), 2u) << "linear interpolation of the end profiles is exact";
+  // Ev is the distance of the end profiles alone: radii 0.15 and 0.05.
+  GCD::internal::Rectified_curve start{{}, true}, end{{}, true};
+  for (const auto& q : e.rectified_control_profiles.front()) start.samples.push_back({q[0], q[1]});
+  for (const auto& q : e.rectified_control_profiles.back()) end.samples.push_back({q[0], q[1]});
+  EXPECT_DOUBLE_EQ(e.profile_variation, GCD::internal::hausdorff_distance(start, end));
+  EXPECT_NEAR(e.profile_variation, 0.1, 1e-3);
+  EXPECT_EQ(e.straightness, 0.1);
+}
+
+TEST(Cylindricity_measure, VaseNeedsControlProfiles)
+{
+  const Evaluation e = measure_shape(Synthetic_shapes::vase().mesh, straight_axis());
+  ASSERT_TRUE(e.is_valid);
+  EXPECT_GT(e.control_profiles.size(), 2u);
+  EXPECT_EQ(e.rectified_control_profiles.size(), e.control_profiles.size());
+  EXPECT_GT(e.profile_variation, 0.05);
+}
+
+TEST(Cylindricity_measure, StraightnessGrowsWithTheBend)
+{
+  double previous = 0.;
+  std::cout << "bend angle, Es, Ev\n";
+  for (double angle : {0., 0.5, 1., 1.5, 2., 2.5}) {
+    const Evaluation e = measure_shape(Synthetic_shapes::bent_tube(angle).mesh, arc_axis(angle));
+    ASSERT_TRUE(e.is_valid) << angle;
+    std::cout << angle << ", " << e.straightness << ", " << e.profile_variation << "\n";
+    if (angle == 0.) {
+      EXPECT_EQ(e.straightness, 0.1);
+    } else {
+      EXPECT_GT(e.straightness, previous) << "angle " << angle;
+    }
+    // Bending does not change the profiles: the rectification undoes it.
+    EXPECT_LT(e.profile_variation, 0.01) << "angle " << angle;
+    previous = e.straightness;
+  }
+}
+
+TEST(Cylindricity_measure, NonConvexStarExtrusionHasNoProfileVariation)
+{
+  const Evaluation e = measure_shape(Synthetic_shapes::star_extrusion().mesh, straight_axis());
+  ASSERT_TRUE(e.is_valid);
+  std::cout << "star extrusion: Es " << e.straightness << ", Ev " << e.profile_variation << "\n";
+  EXPECT_LT(e.profile_variation, 1e-3);
+  EXPECT_EQ(e.control_profiles.size(), 2u);
+}
+
+TEST(Cylindricity_measure, TwistCostsProfileVariation)
+{
+  // Linear interpolation between matched end profiles cannot follow a twist: a star
+  // twisted by one tip spacing has end profiles that coincide, yet it needs control
+  // profiles between them.
+  Synthetic_shapes::Sweep_options options;
+  options.vertices_around = 60;
+  options.twist = 2. * pi / 5.;
+  const Mesh twisted = Synthetic_shapes::sweep(Synthetic_shapes::star(5, 0.06, 0.15),
+                                               Synthetic_shapes::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)),
+                                               options);
+  const Evaluation e = measure_shape(twisted, straight_axis());
+  const Evaluation straight = measure_shape(Synthetic_shapes::star_extrusion().mesh, straight_axis());
+  ASSERT_TRUE(e.is_valid && straight.is_valid);
+  EXPECT_GT(e.control_profiles.size(), 2u);
+  EXPECT_GT(e.profile_variation, straight.profile_variation + 0.05);
+}
+
+TEST(Cylindricity_measure, BestCyclicOffsetAlignsShiftedSamples)
+{
+  GCD::internal::Rectified_curve a{{}, true}, b{{}, true};
+  for (int k = 0; k < 40; ++k) {
+    const double angle = 2 * pi * k / 40;
+    a.samples.push_back({(0.1 + 0.03 * std::cos(3 * angle)) * std::cos(angle),
+                         (0.1 + 0.03 * std::cos(3 * angle)) * std::sin(angle)});
+  }
+  for (int k = 0; k < 40; ++k) b.samples.push_back(a.samples[(k + 40 - 7) % 40]);
+  EXPECT_EQ(GCD::internal::best_cyclic_offset(a, b), 7u);
+  EXPECT_NEAR(GCD::internal::hausdorff_distance(a, b), 0., 1e-15) << "the same curve, sampled from elsewhere";
+  const GCD::internal::Rectified_curve halfway = GCD::internal::interpolate(a, b, 7, 0.5);
+  EXPECT_NEAR(GCD::internal::hausdorff_distance(a, halfway), 0., 1e-15);
+}
+
+Mesh moved(const Mesh& mesh, const CGAL::Aff_transformation_3<Kernel>& motion)
+{
+  Mesh copy = mesh;
+  CGAL::Polygon_mesh_processing::transform(motion, copy);
+  return copy;
+}
+
+TEST(Cylindricity_measure, RigidMotionsDoNotChangeTheValue)
+{
+  // A rotation about (1, 2, 3) by 0.7 radians, then a translation.
+  const Vector_3 k = Vector_3(1, 2, 3) / std::sqrt(14.);
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  const CGAL::Aff_transformation_3<Kernel> motion(
+      c + k.x() * k.x() * (1 - c), k.x() * k.y() * (1 - c) - k.z() * s, k.x() * k.z() * (1 - c) + k.y() * s, 0.3,
+      k.y() * k.x() * (1 - c) + k.z() * s, c + k.y() * k.y() * (1 - c), k.y() * k.z() * (1 - c) - k.x() * s, -1.2,
+      k.z() * k.x() * (1 - c) - k.y() * s, k.z() * k.y() * (1 - c) + k.x() * s, c + k.z() * k.z() * (1 - c), 2.5);
+  struct Case
+  {
+    Synthetic_shapes::Labeled_shape shape;
+    std::vector<Point_3> axis;
+  };
+  std::vector<Case> cases;
+  cases.push_back({Synthetic_shapes::bent_tube(1.5), arc_axis(1.5)});
+  cases.push_back({Synthetic_shapes::vase(), straight_axis()});
+  cases.push_back({Synthetic_shapes::star_extrusion(), straight_axis()});
+  for (const Case& test : cases) {
+    const Evaluation original = measure_shape(test.shape.mesh, test.axis);
+    std::vector<Point_3> moved_axis;
+    for (const Point_3& p : test.axis) moved_axis.push_back(motion.transform(p));
+    const Evaluation after = measure_shape(moved(test.shape.mesh, motion), moved_axis);
+    ASSERT_TRUE(original.is_valid && after.is_valid);
+    std::cout << test.shape.name << ": cylindricity " << original.cylindricity << ", after a rigid motion "
+              << after.cylindricity << ", relative difference "
+              << relative_difference(original.cylindricity, after.cylindricity) << "\n";
+    EXPECT_LT(relative_difference(original.cylindricity, after.cylindricity), 1e-6) << test.shape.name;
+    EXPECT_EQ(original.control_profiles, after.control_profiles) << test.shape.name;
+  }
+}
+
+TEST(Cylindricity_measure, RefiningTheMeshChangesLittle)
+{
+  struct Case
+  {
+    Synthetic_shapes::Labeled_shape coarse, fine;
+    std::vector<Point_3> axis;
+  };
+  Synthetic_shapes::Sweep_options coarse_options, fine_options;
+  coarse_options.vertices_around = 48;
+  fine_options.vertices_around = 96;
+  const auto vase_radius = [](double t) { return 0.14 + 0.06 * std::sin(1.5 * pi * t); };
+  const auto vase_mesh = [&](const Synthetic_shapes::Sweep_options& options) {
+    return Synthetic_shapes::sweep(Synthetic_shapes::circle_with_radius(vase_radius),
+                                   Synthetic_shapes::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), options);
+  };
+  std::vector<Case> cases;
+  cases.push_back({Synthetic_shapes::bent_tube(1.5, 48), Synthetic_shapes::bent_tube(1.5, 96), arc_axis(1.5)});
+  cases.push_back({Synthetic_shapes::single_part("vase", vase_mesh(coarse_options)),
+                   Synthetic_shapes::single_part("vase", vase_mesh(fine_options)), straight_axis()});
+  for (const Case& test : cases) {
+    ASSERT_GT(test.fine.mesh.number_of_faces(), 3 * test.coarse.mesh.number_of_faces());
+    const Evaluation coarse = measure_shape(test.coarse.mesh, test.axis);
+    const Evaluation fine = measure_shape(test.fine.mesh, test.axis);
+    ASSERT_TRUE(coarse.is_valid && fine.is_valid);
+    std::cout << test.coarse.name << ": cylindricity " << coarse.cylindricity << " on " << test.coarse.mesh.number_of_faces()
+              << " faces, " << fine.cylindricity << " on " << test.fine.mesh.number_of_faces()
+              << ", relative difference " << relative_difference(coarse.cylindricity, fine.cylindricity) << "\n";
+    EXPECT_LT(relative_difference(coarse.cylindricity, fine.cylindricity), 0.05) << test.coarse.name;
+  }
+}
+
+TEST(Cylindricity_measure, FromProfilesAlreadyComputed)
+{
+  // Exact circles of a cone, given directly as sections.
+  std::vector<GCD::Cross_section<Kernel>> sections;
+  for (int i = 0; i <= 50; ++i) {
+    const double z = i / 50., radius = 0.15 - 0.1 * z;
+    GCD::Cross_section<Kernel> section{Point_3(0, 0, z), Vector_3(0, 0, 1), {}, true};
+    for (int k = 0; k < 200; ++k)
+      section.points.emplace_back(radius * std::cos(2 * pi * k / 200), radius * std::sin(2 * pi * k / 200), z);
+    sections.push_back(section);
+  }
+  const Measure measure;
+  const Evaluation e = measure(sections);
+  ASSERT_TRUE(e.is_valid);
+  EXPECT_EQ(e.control_profiles.size(), 2u);
+  EXPECT_NEAR(e.profile_variation, 0.1, 1e-3);
+  EXPECT_EQ(e.straightness, 0.1);
+
+  // The sections a mesh evaluation cut give the same Ev when passed back.
+  const Evaluation from_mesh = measure_shape(Synthetic_shapes::vase().mesh, straight_axis());
+  const Evaluation again = measure(from_mesh.sections);
+  EXPECT_DOUBLE_EQ(again.profile_variation, from_mesh.profile_variation);
+  EXPECT_EQ(again.control_profiles, from_mesh.control_profiles);
+}
+
+TEST(Cylindricity_measure, StraightnessCountsInsertedDistances)
+{
+  const Measure measure(0.1, 1., 0.005);
+  const std::vector<Point_3> bump = {Point_3(0, 0, 0), Point_3(0.5, 0.1, 0), Point_3(1, 0, 0)};
+  EXPECT_NEAR(measure.straightness(bump), 0.1 + 0.1, 1e-15);
+  EXPECT_NEAR(measure.straightness(bump, 2.), 0.1 + 0.05, 1e-15) << "distances are normalized";
+  const Measure long_axes(0.4, 1., 0.005);
+  EXPECT_NEAR(long_axes.straightness(bump), 0.4 + 0.1, 1e-15);
+  const Measure tolerant(0.1, 1., 0.2);
+  EXPECT_EQ(tolerant.straightness(bump), 0.1) << "a bump under the tolerance costs nothing";
+}
+
+TEST(Cylindricity_measure, AxisOutsideTheShapeIsNotValid)
+{
+  const Evaluation e = measure_shape(Synthetic_shapes::straight_tube().mesh,
+                                     {Point_3(1, 1, 0), Point_3(1, 1, 1)});
+  EXPECT_FALSE(e.is_valid);
+  EXPECT_TRUE(std::isinf(e.cylindricity));
+}
+
+TEST(Cylindricity_measure, RejectsBadParameters)
+{
+  EXPECT_THROW(Measure(0.1, 1., 0.), std::invalid_argument);
+  EXPECT_THROW(Measure(-1.), std::invalid_argument);
+  EXPECT_THROW(Measure().straightness(straight_axis(), 0.), std::invalid_argument);
+}
+
+}  // namespace
