@@ -206,6 +206,48 @@ Part_map add_part_map(Mesh& mesh, std::size_t part)
   return mesh.add_property_map<face_descriptor, std::size_t>(part_property_name(), part).first;
 }
 
+// The mesh rebuilt with its vertices sorted by their points and its faces by their
+// vertices. Corefinement does not output its elements in the same order from one run to
+// the next; this order depends on the geometry and the connectivity alone.
+Mesh in_canonical_order(const Mesh& mesh)
+{
+  using Vertex = Mesh::Vertex_index;
+  std::vector<Vertex> vertices(mesh.vertices().begin(), mesh.vertices().end());
+  std::sort(vertices.begin(), vertices.end(),
+            [&](Vertex a, Vertex b) { return mesh.point(a) < mesh.point(b); });
+  std::vector<std::size_t> rank(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for (std::size_t i = 0; i < vertices.size(); ++i) rank[vertices[i]] = i;
+
+  struct Face_record
+  {
+    std::array<std::size_t, 3> vertices;
+    std::size_t part;
+  };
+  const Part_map parts = mesh.property_map<face_descriptor, std::size_t>(part_property_name()).first;
+  std::vector<Face_record> records;
+  for (face_descriptor f : mesh.faces()) {
+    Face_record record{{}, parts[f]};
+    std::size_t k = 0;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) record.vertices[k++] = rank[v];
+    std::rotate(record.vertices.begin(), std::min_element(record.vertices.begin(), record.vertices.end()),
+                record.vertices.end());
+    records.push_back(record);
+  }
+  std::sort(records.begin(), records.end(),
+            [](const Face_record& a, const Face_record& b) { return a.vertices < b.vertices; });
+
+  Mesh result;
+  std::vector<Vertex> added;
+  for (Vertex v : vertices) added.push_back(result.add_vertex(mesh.point(v)));
+  Part_map result_parts = add_part_map(result, 0);
+  for (const Face_record& record : records) {
+    const face_descriptor f = result.add_face(added[record.vertices[0]], added[record.vertices[1]],
+                                              added[record.vertices[2]]);
+    result_parts[f] = record.part;
+  }
+  return result;
+}
+
 }  // namespace
 
 // -- Profiles --------------------------------------------------------------------------
@@ -413,7 +455,7 @@ Labeled_shape union_of_parts(const std::string& name, std::vector<Mesh> parts,
       throw std::runtime_error("union_of_parts: corefinement failed for part " + part_names[i]);
     accumulated = std::move(result);
   }
-  accumulated.collect_garbage();
+  accumulated = in_canonical_order(accumulated);
 
   Labeled_shape shape;
   shape.name = name;
@@ -568,24 +610,39 @@ Labeled_shape table()
   return union_of_parts("table", std::move(parts), {"top", "leg_1", "leg_2", "leg_3", "leg_4"});
 }
 
+const std::vector<Catalogue_entry>& catalogue_entries()
+{
+  static const std::vector<Catalogue_entry> entries = {
+      {"straight_tube", [] { return straight_tube(); }},
+      {"bent_tube", [] { return bent_tube(pi / 2.); }},
+      {"quarter_torus", quarter_torus},
+      {"helix_tube", helix_tube},
+      {"spline_tube", spline_tube},
+      {"cone", cone},
+      {"vase", vase},
+      {"ellipse_tube", ellipse_tube},
+      {"star_extrusion", star_extrusion},
+      {"flat_box", flat_box},
+      {"t_junction", t_junction},
+      {"x_junction", x_junction},
+      {"y_junction", y_junction},
+      {"four_legged_animal", four_legged_animal},
+      {"table", table},
+  };
+  return entries;
+}
+
+std::vector<std::string> catalogue_names()
+{
+  std::vector<std::string> names;
+  for (const Catalogue_entry& entry : catalogue_entries()) names.push_back(entry.name);
+  return names;
+}
+
 std::vector<Labeled_shape> catalogue()
 {
   std::vector<Labeled_shape> shapes;
-  shapes.push_back(straight_tube());
-  shapes.push_back(bent_tube(pi / 2.));
-  shapes.push_back(quarter_torus());
-  shapes.push_back(helix_tube());
-  shapes.push_back(spline_tube());
-  shapes.push_back(cone());
-  shapes.push_back(vase());
-  shapes.push_back(ellipse_tube());
-  shapes.push_back(star_extrusion());
-  shapes.push_back(flat_box());
-  shapes.push_back(t_junction());
-  shapes.push_back(x_junction());
-  shapes.push_back(y_junction());
-  shapes.push_back(four_legged_animal());
-  shapes.push_back(table());
+  for (const Catalogue_entry& entry : catalogue_entries()) shapes.push_back(entry.make());
   return shapes;
 }
 

@@ -130,7 +130,18 @@ Labeled_shape y_junction();
 Labeled_shape four_legged_animal();
 Labeled_shape table();
 
-/// Every shape of the catalogue, in the order above (bent tube at 90 degrees).
+/// A shape of the catalogue, by name, and how to make it.
+struct Catalogue_entry
+{
+  std::string name;
+  std::function<Labeled_shape()> make;
+};
+
+/// The catalogue, in the order above (the bent tube at 90 degrees).
+const std::vector<Catalogue_entry>& catalogue_entries();
+/// The names of the catalogue's shapes, in order.
+std::vector<std::string> catalogue_names();
+/// Every shape of the catalogue, made.
 std::vector<Labeled_shape> catalogue();
 
 }  // namespace Synthetic_shapes

@@ -11,3 +11,4 @@ endfunction()
 
 gcd_add_test(test_profile_slicer)
 gcd_add_test(test_cylindricity_measure)
+gcd_add_test(test_synthetic_shapes)
