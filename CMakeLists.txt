@@ -60,6 +60,10 @@ target_link_libraries(CGAL_Generalized_cylinder_decomposition INTERFACE CGAL::CG
 
 install(DIRECTORY include/CGAL DESTINATION include)
 
+if(GCD_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # The synthetic shapes with ground truth, shared by tests, benchmarks and examples.
 add_subdirectory(synthetic_shapes)
 
@@ -68,7 +72,6 @@ if(GCD_BUILD_EXAMPLES)
 endif()
 
 if(GCD_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(test/Generalized_cylinder_decomposition)
 endif()
 

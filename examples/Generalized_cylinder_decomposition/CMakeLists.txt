@@ -1,0 +1,23 @@
+# Small programs, one idea each. Each one also runs as a ctest test on bundled data.
+function(gcd_add_example name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings ${ARGN})
+endfunction()
+
+gcd_add_example(measure_cylindricity)
+target_compile_definitions(measure_cylindricity PRIVATE GCD_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gcd_add_example(slice_mesh)
+gcd_add_example(write_synthetic_shapes gcd_synthetic_shapes)
+
+set(GCD_DATA ${PROJECT_SOURCE_DIR}/data)
+if(GCD_BUILD_TESTS)
+  add_test(NAME example_measure_cylindricity
+           COMMAND measure_cylindricity ${GCD_DATA}/elbow.off ${GCD_DATA}/elbow_axis.polylines.txt
+                   ${CMAKE_CURRENT_BINARY_DIR}/elbow_control_profiles.polylines.txt)
+  set_tests_properties(example_measure_cylindricity PROPERTIES PASS_REGULAR_EXPRESSION "cylindricity = ")
+  add_test(NAME example_slice_mesh COMMAND slice_mesh ${GCD_DATA}/elbow.off 0.2 0 0.3 1 0 0.2)
+  set_tests_properties(example_slice_mesh PROPERTIES PASS_REGULAR_EXPRESSION "1 profile")
+  add_test(NAME example_write_synthetic_shapes
+           COMMAND write_synthetic_shapes ${CMAKE_CURRENT_BINARY_DIR}/synthetic_shapes)
+  set_tests_properties(example_write_synthetic_shapes PROPERTIES PASS_REGULAR_EXPRESSION "table.off")
+endif()

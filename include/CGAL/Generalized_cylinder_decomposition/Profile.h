@@ -55,8 +55,14 @@ struct Profile
   double length() const
   {
     double total = 0.;
-    for (std::size_t i = 0; i < number_of_segments(); ++i)
-      total += std::sqrt(CGAL::to_double(CGAL::squared_distance(points[i], segment_target(i))));
+    for (std::size_t i = 0; i < number_of_segments(); ++i) {
+      const Point_3& a = points[i];
+      const Point_3& b = segment_target(i);
+      const double dx = CGAL::to_double(b.x()) - CGAL::to_double(a.x());
+      const double dy = CGAL::to_double(b.y()) - CGAL::to_double(a.y());
+      const double dz = CGAL::to_double(b.z()) - CGAL::to_double(a.z());
+      total += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
     return total;
   }
 };

@@ -118,6 +118,18 @@ public:
   }
 
   /*!
+  returns the connected cross-section of the mesh by `plane` that passes nearest to
+  `point`, a point of the face `face` (a surface sample, say) near the plane. The AABB
+  tree is not queried unless no face around `face` meets the plane, so the cost is that
+  of following the profile alone.
+  */
+  std::optional<Profile> profile_through(const Plane_3& plane, const Point_3& point, face_descriptor face) const
+  {
+    if (tree_.empty()) return std::nullopt;
+    return profile_from(plane, point, face);
+  }
+
+  /*!
   writes every connected cross-section of the mesh by `plane` to `out`, a model of
   `OutputIterator` accepting `Profile`. Their order depends only on the face indices of
   the mesh. The cost grows with the number of faces the plane crosses.

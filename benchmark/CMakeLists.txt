@@ -1,0 +1,13 @@
+# Google Benchmark micro-benchmarks of the pipeline's stages, each beside a peer where
+# CGAL has one, in the same run.
+function(gcd_add_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Generalized_cylinder_decomposition gcd_synthetic_shapes
+                                        gcd_warnings benchmark::benchmark)
+endfunction()
+
+gcd_add_benchmark(benchmark_profile_slicer)
+# GCC 12 warns of maybe-uninitialized Boost edge descriptors inside CGAL's
+# Polygon_mesh_slicer, the peer: not our code.
+target_compile_options(benchmark_profile_slicer PRIVATE -Wno-maybe-uninitialized)
+gcd_add_benchmark(benchmark_cylindricity)

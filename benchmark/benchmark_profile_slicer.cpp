@@ -1,0 +1,136 @@
+// Profiles per second, on tubes of 10K and 200K faces whose profiles have the same
+// length (64 segments), beside CGAL's Polygon_mesh_slicer on the same planes.
+//
+//   ./build/benchmark/benchmark_profile_slicer
+
+#include "Synthetic_shapes.h"
+
+#include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
+
+#include <CGAL/Polygon_mesh_slicer.h>
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace {
+
+namespace GCD = CGAL::Generalized_cylinder_decomposition;
+using Synthetic_shapes::Kernel;
+using Synthetic_shapes::Mesh;
+using Point_3 = Kernel::Point_3;
+using Plane_3 = Kernel::Plane_3;
+
+// A tube of radius 0.1 and length 1, 64 vertices around, with rings enough for about
+// `faces` faces: the profiles stay the same while the mesh grows.
+const Mesh& tube(std::size_t faces)
+{
+  static std::map<std::size_t, std::unique_ptr<Mesh>> meshes;
+  auto& mesh = meshes[faces];
+  if (!mesh) {
+    Synthetic_shapes::Sweep_options options;
+    options.vertices_around = 64;
+    options.rings_along = faces / 128 + 1;
+    mesh = std::make_unique<Mesh>(Synthetic_shapes::sweep(
+        Synthetic_shapes::circle(0.1), Synthetic_shapes::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)),
+        options));
+  }
+  return *mesh;
+}
+
+// Planes across the tube at many heights, so that the queries do not repeat one
+// another; orthogonal to the axis, so that every profile has the same 128 segments on
+// both meshes (a tilted plane would cross more rings of the finer mesh).
+std::vector<Plane_3> query_planes()
+{
+  std::vector<Plane_3> planes;
+  for (int i = 0; i < 97; ++i) planes.emplace_back(0., 0., 1., -(0.05 + 0.9 * (i + 0.37) / 97.));
+  return planes;
+}
+
+void set_counters(benchmark::State& state, const Mesh& mesh, std::size_t points)
+{
+  state.counters["faces"] = double(mesh.number_of_faces());
+  state.counters["profiles_per_second"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["points_per_profile"] = double(points) / double(state.iterations());
+}
+
+void profile_around(benchmark::State& state)
+{
+  const Mesh& mesh = tube(std::size_t(state.range(0)));
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  const std::vector<Plane_3> planes = query_planes();
+  std::size_t i = 0, points = 0;
+  for (auto _ : state) {
+    const Plane_3& plane = planes[i++ % planes.size()];
+    const auto profile = slicer.profile_around(plane, plane.projection(Point_3(0, 0, 0.5)));
+    points += profile->points.size();
+    benchmark::DoNotOptimize(profile);
+  }
+  set_counters(state, mesh, points);
+}
+
+void profile_through(benchmark::State& state)
+{
+  const Mesh& mesh = tube(std::size_t(state.range(0)));
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  const std::vector<Plane_3> planes = query_planes();
+  std::size_t i = 0, points = 0;
+  for (auto _ : state) {
+    const Plane_3& plane = planes[i++ % planes.size()];
+    const auto profile = slicer.profile_through(plane, plane.projection(Point_3(0.1, 0, 0.5)));
+    points += profile->points.size();
+    benchmark::DoNotOptimize(profile);
+  }
+  set_counters(state, mesh, points);
+}
+
+// The walk alone: the face the start point lies in is known, as it is for a surface
+// sample, so the AABB tree is not queried.
+void profile_through_known_face(benchmark::State& state)
+{
+  const Mesh& mesh = tube(std::size_t(state.range(0)));
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  const std::vector<Plane_3> planes = query_planes();
+  std::vector<std::pair<Point_3, Mesh::Face_index>> starts;
+  for (const Plane_3& plane : planes) {
+    const auto profile = slicer.profile_through(plane, plane.projection(Point_3(0.1, 0, 0.5)));
+    starts.emplace_back(profile->points[0], profile->faces[0]);
+  }
+  std::size_t i = 0, points = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % planes.size();
+    const auto profile = slicer.profile_through(planes[k], starts[k].first, starts[k].second);
+    points += profile->points.size();
+    benchmark::DoNotOptimize(profile);
+  }
+  set_counters(state, mesh, points);
+}
+
+// The peer: CGAL's slicer, which finds every polyline of the plane with an AABB tree
+// over the edges.
+void cgal_polygon_mesh_slicer(benchmark::State& state)
+{
+  const Mesh& mesh = tube(std::size_t(state.range(0)));
+  const CGAL::Polygon_mesh_slicer<Mesh, Kernel> slicer(mesh);
+  const std::vector<Plane_3> planes = query_planes();
+  std::size_t i = 0, points = 0;
+  for (auto _ : state) {
+    std::vector<std::vector<Point_3>> polylines;
+    slicer(planes[i++ % planes.size()], std::back_inserter(polylines));
+    points += polylines.empty() ? 0 : polylines[0].size();
+    benchmark::DoNotOptimize(polylines);
+  }
+  set_counters(state, mesh, points);
+}
+
+BENCHMARK(profile_around)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(profile_through)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(profile_through_known_face)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(cgal_polygon_mesh_slicer)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
