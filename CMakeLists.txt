@@ -46,6 +46,9 @@ if(GCD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # With sanitizers, GCC 12 reports maybe-uninitialized values inside CGAL's own headers
+  # (Epic_converter); the sanitizers themselves check what this warning guesses at.
+  target_compile_options(gcd_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 # ---------------------------------------------------------------------------
@@ -82,4 +85,12 @@ if(GCD_BUILD_BENCHMARKS)
   else()
     message(STATUS "Google Benchmark not found: benchmarks are not built")
   endif()
+endif()
+
+# Documentation: `cmake --build build --target doc` when Doxygen is installed.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(doc/Generalized_cylinder_decomposition/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+                    COMMENT "Generating the package documentation" VERBATIM)
 endif()

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The README's second command, and what CI runs: installs what is missing, then
+#   1. builds everything optimized (library, examples, tests, benchmarks) and runs ctest;
+#   2. builds the tests with AddressSanitizer and UndefinedBehaviorSanitizer and runs
+#      ctest again.
+# `--no-sanitizers` stops after the first stage.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+run_sanitizers=1
+for argument in "$@"; do
+  case "$argument" in
+    --no-sanitizers) run_sanitizers=0 ;;
+    *) echo "usage: scripts/test.sh [--no-sanitizers]" >&2; exit 2 ;;
+  esac
+done
+
+jobs="$(nproc)"
+bash scripts/install_dependencies.sh
+
+echo "== stage 1: optimized build and tests"
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DGCD_BUILD_BENCHMARKS=ON
+cmake --build build/release -j "$jobs"
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+
+if [ "$run_sanitizers" -eq 1 ]; then
+  echo "== stage 2: AddressSanitizer and UndefinedBehaviorSanitizer"
+  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCD_SANITIZE=ON \
+        -DGCD_BUILD_EXAMPLES=OFF -DGCD_BUILD_BENCHMARKS=OFF
+  cmake --build build/sanitize -j "$jobs"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
+fi
