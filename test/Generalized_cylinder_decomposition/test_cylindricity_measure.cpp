@@ -276,9 +276,9 @@ TEST(Cylindricity_measure, AxisOutsideTheShapeIsNotValid)
 
 TEST(Cylindricity_measure, RejectsBadParameters)
 {
-  EXPECT_THROW(Measure(0.1, 1., 0.), std::invalid_argument);
-  EXPECT_THROW(Measure(-1.), std::invalid_argument);
-  EXPECT_THROW(Measure().straightness(straight_axis(), 0.), std::invalid_argument);
+  EXPECT_THROW(Measure(0.1, 1., 0.), GCD::Invalid_input);
+  EXPECT_THROW(Measure(-1.), GCD::Invalid_input);
+  EXPECT_THROW(Measure().straightness(straight_axis(), 0.), GCD::Invalid_input);
 }
 
 }  // namespace

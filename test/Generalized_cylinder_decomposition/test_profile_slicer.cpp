@@ -282,4 +282,23 @@ TEST(Profile_slicer, EveryProfileOfJunctionsIsWellFormed)
   }
 }
 
+TEST(Profile_slicer, RefusesWhatItCannotTake)
+{
+  Mesh quad;
+  const auto a = quad.add_vertex(Point_3(0, 0, 0)), b = quad.add_vertex(Point_3(1, 0, 0));
+  const auto c = quad.add_vertex(Point_3(1, 1, 0)), d = quad.add_vertex(Point_3(0, 1, 0));
+  quad.add_face(a, b, c, d);
+  EXPECT_THROW(Slicer{quad}, GCD::Invalid_input);
+
+  Mesh not_finite = Synthetic_shapes::straight_tube().mesh;
+  not_finite.point(*not_finite.vertices().begin()) = Point_3(std::nan(""), 0, 0);
+  EXPECT_THROW(Slicer{not_finite}, GCD::Invalid_input);
+
+  const Mesh empty;
+  const Slicer slicer(empty);
+  EXPECT_FALSE(slicer.profile_through(Plane_3(0, 0, 1, 0), Point_3(0, 0, 0)));
+  EXPECT_FALSE(slicer.profile_around(Plane_3(0, 0, 1, 0), Point_3(0, 0, 0)));
+  EXPECT_TRUE(all_profiles(slicer, Plane_3(0, 0, 1, 0)).empty());
+}
+
 }  // namespace

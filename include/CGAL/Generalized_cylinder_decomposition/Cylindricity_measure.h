@@ -8,6 +8,7 @@
 
 #include <CGAL/Generalized_cylinder_decomposition/Cross_section.h>
 #include <CGAL/Generalized_cylinder_decomposition/Cylindricity_evaluation.h>
+#include <CGAL/Generalized_cylinder_decomposition/Invalid_input.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/axis_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/profile_variation.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/straightness.h>
@@ -71,6 +72,7 @@ public:
   \param samples_per_profile the number of points each rectified profile is resampled with (64)
   \param profile_spacing the distance between dense profiles along the axis, in
          normalized units (0.01); an axis gets at least 3 and at most 512 profiles.
+  \throws Invalid_input if a parameter is negative, or the tolerance or spacing not positive.
   */
   explicit Cylindricity_measure(double description_length = 0.1, double profile_weight = 1.,
                                 double tolerance = 0.005, std::size_t samples_per_profile = 64,
@@ -80,7 +82,7 @@ public:
   {
     if (!(description_length >= 0.) || !(profile_weight >= 0.) || !(tolerance > 0.) || samples_per_profile < 3 ||
         !(profile_spacing > 0.))
-      throw std::invalid_argument("Cylindricity_measure: a parameter is out of its range");
+      throw Invalid_input("Cylindricity_measure: a parameter is out of its range");
   }
   /// @}
 
@@ -151,7 +153,7 @@ private:
   static void check_normalization(double length)
   {
     if (!(length > 0.) || !std::isfinite(length))
-      throw std::invalid_argument("Cylindricity_measure: the normalization length must be positive and finite");
+      throw Invalid_input("Cylindricity_measure: the normalization length must be positive and finite");
   }
 
   template <class PointRange>

@@ -6,6 +6,7 @@
 #ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_PROFILE_SLICER_H
 #define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_PROFILE_SLICER_H
 
+#include <CGAL/Generalized_cylinder_decomposition/Invalid_input.h>
 #include <CGAL/Generalized_cylinder_decomposition/Profile.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/AABB_tree_types.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/Plane_section_walker.h>
@@ -14,6 +15,7 @@
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <boost/variant/get.hpp>
@@ -92,11 +94,13 @@ public:
   /*!
   builds the AABB tree over the faces of `tm`, with the points of `vpm`.
   The mesh must stay unchanged and alive while the slicer is used.
+
+  \throws Invalid_input if a face of `tm` is not a triangle or a coordinate is not finite.
   */
   Profile_slicer(const TriangleMesh& tm, const Vertex_point_map& vpm, const Geom_traits& gt = Geom_traits())
     : tm_(tm), vpm_(vpm), gt_(gt),
       face_index_(get_initialized_face_index_map(tm)),
-      tree_(faces(tm).first, faces(tm).second, tm, vpm)
+      tree_(checked(tm, vpm).first, faces(tm).second, tm, vpm)
   {
     tree_.build();
     if (!tree_.empty()) tree_.accelerate_distance_queries();
@@ -215,6 +219,19 @@ public:
   /// @}
 
 private:
+  // The faces of `tm`, once checked: run before the tree is built from them.
+  static auto checked(const TriangleMesh& tm, const Vertex_point_map& vpm)
+  {
+    if (!is_triangle_mesh(tm)) throw Invalid_input("Profile_slicer: the mesh has a face that is not a triangle");
+    for (auto v : vertices(tm)) {
+      const Point_3& p = get(vpm, v);
+      if (!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+          !std::isfinite(CGAL::to_double(p.z())))
+        throw Invalid_input("Profile_slicer: a vertex has a coordinate that is not finite");
+    }
+    return faces(tm);
+  }
+
   Walker make_walker(const Plane_3& plane) const
   {
     return Walker(tm_, vpm_, gt_, plane, face_index_);
