@@ -35,6 +35,13 @@ endif()
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED)
+# GMP and MPFR come with CGAL's own configuration; CGAL::CGAL links them.
+if(NOT GMP_FOUND OR NOT MPFR_FOUND)
+  message(FATAL_ERROR "CGAL was configured without GMP and MPFR: install libgmp-dev and libmpfr-dev")
+endif()
+# TBB, when present, runs the stages that are parallel over samples.
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
 
 # ---------------------------------------------------------------------------
 # Compiler flags shared by every target of the project
@@ -60,6 +67,9 @@ target_include_directories(CGAL_Generalized_cylinder_decomposition INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(CGAL_Generalized_cylinder_decomposition INTERFACE CGAL::CGAL Eigen3::Eigen)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(CGAL_Generalized_cylinder_decomposition INTERFACE CGAL::TBB_support)
+endif()
 
 install(DIRECTORY include/CGAL DESTINATION include)
 

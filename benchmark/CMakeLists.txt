@@ -11,3 +11,7 @@ gcd_add_benchmark(benchmark_profile_slicer)
 # Polygon_mesh_slicer, the peer: not our code.
 target_compile_options(benchmark_profile_slicer PRIVATE -Wno-maybe-uninitialized)
 gcd_add_benchmark(benchmark_cylindricity)
+
+gcd_add_benchmark(benchmark_local_cylinders)
+target_compile_definitions(benchmark_local_cylinders PRIVATE
+                           GCD_DEFAULT_PSB_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/psb")

@@ -76,8 +76,10 @@ public:
   using AABB_tree = typename internal::Face_tree_types<TriangleMesh, Vertex_point_map, Geom_traits>::Tree;
   /// @}
 
-private:
+  /// an initialized readable property map from faces to their index
   using Face_index_map = typename GetInitializedFaceIndexMap<TriangleMesh>::const_type;
+
+private:
   using Walker = internal::Plane_section_walker<TriangleMesh, Vertex_point_map, Geom_traits, Face_index_map>;
   using Segment = typename Walker::Segment;
 
@@ -151,7 +153,7 @@ public:
     for (face_descriptor f : crossed) {
       for (const Segment& s : segments_of_face(walker, f)) {
         if (visited.count(walker.id(s))) continue;
-        *out++ = walker.walk(s, visited);
+        *out++ = walker.walk(s, &visited);
       }
     }
     return out;
@@ -216,6 +218,8 @@ public:
   const Vertex_point_map& vertex_point_map() const { return vpm_; }
   const Geom_traits& geom_traits() const { return gt_; }
   const AABB_tree& aabb_tree() const { return tree_; }
+  /// the face index map the slicer uses, initialized
+  const Face_index_map& face_index_map() const { return face_index_; }
   /// @}
 
 private:
@@ -247,24 +251,27 @@ private:
     return segments;
   }
 
-  // The profile through the segment nearest to `point` among those of the faces around
-  // the vertices of `hint`; failing that, among all the faces the plane crosses.
+  // The profile through the segment nearest to `point` among those of `hint`; failing
+  // that, among those of the faces around its vertices; failing that, among all the faces
+  // the plane crosses.
   std::optional<Profile> profile_from(const Plane_3& plane, const Point_3& point, face_descriptor hint) const
   {
     const Walker walker = make_walker(plane);
-    std::vector<face_descriptor> near_faces;
-    for (auto h : halfedges_around_face(halfedge(hint, tm_), tm_))
-      for (face_descriptor f : faces_around_target(h, tm_))
-        if (f != boost::graph_traits<TriangleMesh>::null_face()) near_faces.push_back(f);
-    std::optional<Segment> start = nearest_segment(walker, near_faces, point);
+    std::optional<Segment> start = nearest_segment(walker, std::vector<face_descriptor>{hint}, point);
+    if (!start) {
+      std::vector<face_descriptor> near_faces;
+      for (auto h : halfedges_around_face(halfedge(hint, tm_), tm_))
+        for (face_descriptor f : faces_around_target(h, tm_))
+          if (f != boost::graph_traits<TriangleMesh>::null_face()) near_faces.push_back(f);
+      start = nearest_segment(walker, near_faces, point);
+    }
     if (!start) {
       std::vector<face_descriptor> crossed;
       tree_.all_intersected_primitives(plane, std::back_inserter(crossed));
       start = nearest_segment(walker, crossed, point);
     }
     if (!start) return std::nullopt;
-    std::unordered_set<std::size_t> visited;
-    return walker.walk(*start, visited);
+    return walker.walk(*start);
   }
 
   std::optional<Segment> nearest_segment(const Walker& walker, const std::vector<face_descriptor>& candidates,

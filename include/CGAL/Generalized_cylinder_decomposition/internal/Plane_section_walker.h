@@ -26,6 +26,8 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <type_traits>
 #include <array>
 #include <optional>
 #include <unordered_set>
@@ -77,9 +79,24 @@ public:
     plane_coefficients_ = {a, b, c, d};
   }
 
+  // The exact side of v. With double coordinates, the plane is evaluated in floating
+  // point first and that sign is taken when it is certified by an error bound (a
+  // semi-static filter, much faster than the kernel's interval filter); otherwise, and
+  // for other number types, the kernel's exact predicate decides.
   Oriented_side side(vertex_descriptor v) const
   {
-    return gt_.oriented_side_3_object()(plane_, get(vpm_, v));
+    const Point_3& p = get(vpm_, v);
+    if constexpr (std::is_same<typename GeomTraits::FT, double>::value) {
+      const double ax = plane_coefficients_[0] * p.x(), by = plane_coefficients_[1] * p.y();
+      const double cz = plane_coefficients_[2] * p.z(), d = plane_coefficients_[3];
+      const double value = ax + by + cz + d;
+      // Three products and three sums, each rounded by at most 2^-53 relative to the sum
+      // of magnitudes: about 4.4e-16 of it, taken with a margin.
+      const double bound = 1e-15 * (std::abs(ax) + std::abs(by) + std::abs(cz) + std::abs(d));
+      if (value > bound) return ON_POSITIVE_SIDE;
+      if (value < -bound) return ON_NEGATIVE_SIDE;
+    }
+    return gt_.oriented_side_3_object()(plane_, p);
   }
 
   // The segment that the plane cuts in the interior of `f`, if any.
@@ -196,22 +213,38 @@ public:
         a, gt_.construct_scaled_vector_3_object()(gt_.construct_vector_3_object()(a, b), t));
   }
 
-  // Follows the section both ways from `start` into a profile; `visited` collects the
-  // ids of the segments used.
-  Profile_type walk(const Segment& start, std::unordered_set<std::size_t>& visited) const
+  // Follows the section both ways from `start` into a profile. When `visited` is given,
+  // the ids of the segments used are added to it and the walk stops at one already in it
+  // (all_profiles walks every loop once so).
+  //
+  // The walk stops on its own when it comes back to `start`. It could also enter a loop
+  // that does not pass `start`, but only through a segment that leaves a vertex on the
+  // plane, the one place where two walks can merge: those segments alone are remembered.
+  Profile_type walk(const Segment& start, std::unordered_set<std::size_t>* visited = nullptr) const
   {
-    std::vector<Segment> forward_path{start};
-    visited.insert(id(start));
+    std::vector<std::size_t> from_vertices;
+    const auto seen_before = [&](const Segment& s) {
+      if (visited && !visited->insert(id(s)).second) return true;
+      if (!s.source.is_vertex() && !s.target.is_vertex()) return false;
+      const std::size_t i = id(s);
+      if (std::find(from_vertices.begin(), from_vertices.end(), i) != from_vertices.end()) return true;
+      from_vertices.push_back(i);
+      return false;
+    };
+    std::vector<Segment> forward_path;
+    forward_path.reserve(256);
+    forward_path.push_back(start);
+    seen_before(start);
     bool closed = false;
     for (std::optional<Segment> s = adjacent(start, true); s; s = adjacent(*s, true)) {
       if (id(*s) == id(start)) { closed = true; break; }
-      if (!visited.insert(id(*s)).second) break;
+      if (seen_before(*s)) break;
       forward_path.push_back(*s);
     }
     std::vector<Segment> backward_path;
     if (!closed) {
       for (std::optional<Segment> s = adjacent(start, false); s; s = adjacent(*s, false)) {
-        if (!visited.insert(id(*s)).second) break;
+        if (seen_before(*s)) break;
         backward_path.push_back(*s);
       }
     }
@@ -303,10 +336,13 @@ private:
   Profile_type to_profile(const std::vector<Segment>& path, bool closed) const
   {
     std::vector<Point_3> points;
+    points.reserve(path.size() + 1);
     for (const Segment& s : path) points.push_back(point(s.source));
     if (!closed) points.push_back(point(path.back().target));
     Profile_type profile;
     profile.closed = closed;
+    profile.points.reserve(points.size());
+    profile.faces.reserve(path.size());
     const std::size_t n = points.size();
     for (std::size_t i = 0; i < path.size(); ++i) {
       if (points[i] == points[closed ? (i + 1) % n : i + 1]) continue;

@@ -1,0 +1,225 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_LOCAL_CYLINDERS_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_LOCAL_CYLINDERS_H
+
+// Local generalized cylinders (paper section 4, "Overlapping local GCs"): at every
+// sample, one short cylinder for each of its rotational symmetry axes, kept when its
+// cylindricity is below the threshold tau.
+//
+// A local cylinder is as long as the profile of its axis is wide (twice its mean radius
+// by default), so that the stage is scale-free: a thin limb gets a short one, a torso a
+// long one. Its profiles are cut by planes orthogonal to the axis, around the axis
+// points; the run of profiles that enclose their axis point, around the middle one, is
+// kept. The faces it covers are those its profiles cross and those between its first and
+// last profiles, reached from them across edges, within a tube around the axis.
+//
+// The stage runs in parallel over the samples when TBB is available and asked for: each
+// sample's cylinders depend on that sample alone, and are listed in sample order, so the
+// result does not depend on the number of threads.
+
+#include <CGAL/Generalized_cylinder_decomposition/Cross_section.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/rosa.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/surface_samples.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <cstddef>
+#include <type_traits>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+struct Local_cylinder_parameters
+{
+  Rosa_parameters rosa;
+  /// tau: local cylinders at or above it are dropped
+  double cylindricity_threshold = 0.15;
+  /// the number of profiles cut along a local cylinder
+  std::size_t profiles = 7;
+  /// the half length of a local cylinder, in units of its profile's mean radius
+  double half_length_factor = 1.;
+  /// the covered faces are within this many times the largest profile radius of the axis
+  double cover_radius_factor = 1.5;
+};
+
+template <class Evaluation, class FaceDescriptor>
+struct Local_cylinder
+{
+  std::size_t sample = 0;
+  Vec3 direction;   // unit axis direction
+  Vec3 axis_point;  // the ROSA centre at the sample
+  double radius = 0.;
+  Evaluation evaluation;  // cylindricity, Es, Ev, the profiles and the axis
+  std::vector<FaceDescriptor> faces;  // covered faces, sorted by face index
+};
+
+// The profiles along the axis through `center` with `direction`, each with its faces;
+// only the contiguous run of valid ones around the middle is returned.
+template <class Slicer>
+std::vector<typename Slicer::Profile> profiles_along(const Slicer& slicer, const Vec3& center, const Vec3& direction,
+                                                     double half_length, std::size_t count,
+                                                     std::vector<Vec3>& axis_points)
+{
+  using Plane_3 = typename Slicer::Plane_3;
+  using Point_3 = typename Slicer::Point_3;
+  using Vector_3 = typename Slicer::Vector_3;
+  std::vector<std::optional<typename Slicer::Profile>> cut(count);
+  std::vector<Vec3> points(count);
+  const Vector_3 normal(direction[0], direction[1], direction[2]);
+  for (std::size_t j = 0; j < count; ++j) {
+    const double s = -half_length + 2. * half_length * double(j) / double(count - 1);
+    points[j] = add(center, scale(direction, s));
+    const Point_3 p(points[j][0], points[j][1], points[j][2]);
+    bool encloses = false;
+    cut[j] = slicer.profile_around(Plane_3(p, normal), p, &encloses);
+    if (cut[j] && cut[j]->closed && !encloses) cut[j].reset();
+  }
+  const std::size_t middle = count / 2;
+  if (!cut[middle]) return {};
+  std::size_t first = middle, last = middle;
+  while (first > 0 && cut[first - 1]) --first;
+  while (last + 1 < count && cut[last + 1]) ++last;
+  std::vector<typename Slicer::Profile> profiles;
+  axis_points.clear();
+  for (std::size_t j = first; j <= last; ++j) {
+    profiles.push_back(std::move(*cut[j]));
+    axis_points.push_back(points[j]);
+  }
+  return profiles;
+}
+
+// The faces the profiles cross, and those reached from them across edges whose centroid
+// lies between the first and last profiles and within `radius` of the axis.
+template <class Slicer, class Profile>
+std::vector<typename Slicer::face_descriptor> covered_faces(const Slicer& slicer, const std::vector<Profile>& profiles,
+                                                            const Vec3& start, const Vec3& end, double radius)
+{
+  using face_descriptor = typename Slicer::face_descriptor;
+  const auto& tm = slicer.mesh();
+  const auto face_index = slicer.face_index_map();
+  const Vec3 axis = sub(end, start);
+  const double length = norm(axis);
+  const Vec3 direction = scale(axis, 1. / length);
+  const auto inside = [&](face_descriptor f) {
+    const std::array<Vec3, 3> p = face_points(f, tm, slicer.vertex_point_map());
+    const Vec3 c = scale(add(add(p[0], p[1]), p[2]), 1. / 3.);
+    const Vec3 d = sub(c, start);
+    const double t = dot(d, direction);
+    return t >= 0. && t <= length && norm(sub(d, scale(direction, t))) <= radius;
+  };
+  std::unordered_set<std::size_t> seen;
+  std::vector<face_descriptor> covered, pending;
+  for (const Profile& profile : profiles)
+    for (face_descriptor f : profile.faces)
+      if (seen.insert(get(face_index, f)).second) {
+        covered.push_back(f);
+        pending.push_back(f);
+      }
+  while (!pending.empty()) {
+    const face_descriptor f = pending.back();
+    pending.pop_back();
+    for (auto h : halfedges_around_face(halfedge(f, tm), tm)) {
+      const face_descriptor g = face(opposite(h, tm), tm);
+      if (g == boost::graph_traits<std::decay_t<decltype(tm)>>::null_face()) continue;
+      if (seen.count(get(face_index, g)) || !inside(g)) continue;
+      seen.insert(get(face_index, g));
+      covered.push_back(g);
+      pending.push_back(g);
+    }
+  }
+  std::sort(covered.begin(), covered.end(),
+            [&](face_descriptor a, face_descriptor b) { return get(face_index, a) < get(face_index, b); });
+  return covered;
+}
+
+// The local cylinder along `axis` at `sample`, if its profiles can be cut and its
+// cylindricity is below the threshold.
+template <class Slicer, class Measure>
+std::optional<Local_cylinder<typename Measure::Evaluation, typename Slicer::face_descriptor>>
+local_cylinder(const Slicer& slicer, const Measure& measure, std::size_t sample_index, const Rosa_axis& axis,
+               double normalization_length, const Local_cylinder_parameters& parameters)
+{
+  using Geom_traits = typename Measure::Geom_traits;
+  using Point_3 = typename Geom_traits::Point_3;
+  using Vector_3 = typename Geom_traits::Vector_3;
+  const double half_length = parameters.half_length_factor * axis.radius;
+  if (!(half_length > 0.)) return std::nullopt;
+  std::vector<Vec3> axis_points;
+  const auto profiles =
+      profiles_along(slicer, axis.axis_point, axis.direction, half_length, parameters.profiles, axis_points);
+  if (profiles.size() < 3) return std::nullopt;
+
+  std::vector<Cross_section<Geom_traits>> sections;
+  double largest_radius = 0.;
+  for (std::size_t j = 0; j < profiles.size(); ++j) {
+    const Vec3& c = axis_points[j];
+    for (const auto& p : profiles[j].points) largest_radius = std::max(largest_radius, norm(sub(to_array(p), c)));
+    sections.push_back(Cross_section<Geom_traits>{Point_3(c[0], c[1], c[2]),
+                                                  Vector_3(axis.direction[0], axis.direction[1], axis.direction[2]),
+                                                  profiles[j].points, profiles[j].closed});
+  }
+  Local_cylinder<typename Measure::Evaluation, typename Slicer::face_descriptor> cylinder;
+  cylinder.evaluation = measure(sections, normalization_length);
+  if (!cylinder.evaluation.is_valid || !(cylinder.evaluation.cylindricity < parameters.cylindricity_threshold))
+    return std::nullopt;
+  cylinder.sample = sample_index;
+  cylinder.direction = axis.direction;
+  cylinder.axis_point = axis.axis_point;
+  cylinder.radius = axis.radius;
+  cylinder.faces = covered_faces(slicer, profiles, axis_points.front(), axis_points.back(),
+                                 parameters.cover_radius_factor * largest_radius);
+  return cylinder;
+}
+
+// Every local cylinder of every sample, in sample order, then ROSA order.
+template <class ConcurrencyTag, class Slicer, class Measure, class FaceDescriptor>
+std::vector<Local_cylinder<typename Measure::Evaluation, FaceDescriptor>>
+local_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<Surface_sample<FaceDescriptor>>& samples,
+                double normalization_length, const Local_cylinder_parameters& parameters)
+{
+  using Cylinder = Local_cylinder<typename Measure::Evaluation, FaceDescriptor>;
+  std::vector<std::vector<Cylinder>> per_sample(samples.size());
+  const std::vector<Vec3> normals = face_normals(slicer);
+  const auto process = [&](std::size_t i) {
+    for (const Rosa_axis& axis : rosa_axes(slicer, samples[i], normals, parameters.rosa))
+      if (auto cylinder = local_cylinder(slicer, measure, i, axis, normalization_length, parameters))
+        per_sample[i].push_back(std::move(*cylinder));
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr (std::is_convertible<ConcurrencyTag, Parallel_tag>::value) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size()),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) process(i);
+                      });
+  } else
+#endif
+  {
+    for (std::size_t i = 0; i < samples.size(); ++i) process(i);
+  }
+  std::vector<Cylinder> cylinders;
+  for (auto& list : per_sample)
+    for (auto& cylinder : list) cylinders.push_back(std::move(cylinder));
+  return cylinders;
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_LOCAL_CYLINDERS_H
