@@ -50,8 +50,16 @@ std::vector<Plane_3> query_planes()
   return planes;
 }
 
-void set_counters(benchmark::State& state, const Mesh& mesh, std::size_t points)
+// Runs `query(k)`, which cuts a profile for the k-th plane, over and over.
+template <class Query>
+void run_queries(benchmark::State& state, const Mesh& mesh, std::size_t planes, Query query)
 {
+  std::size_t i = 0, points = 0;
+  for (auto _ : state) {
+    const std::size_t profile_points = query(i++ % planes);
+    points += profile_points;
+    benchmark::DoNotOptimize(profile_points);
+  }
   state.counters["faces"] = double(mesh.number_of_faces());
   state.counters["profiles_per_second"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["points_per_profile"] = double(points) / double(state.iterations());
@@ -62,14 +70,9 @@ void profile_around(benchmark::State& state)
   const Mesh& mesh = tube(std::size_t(state.range(0)));
   const GCD::Profile_slicer<Mesh> slicer(mesh);
   const std::vector<Plane_3> planes = query_planes();
-  std::size_t i = 0, points = 0;
-  for (auto _ : state) {
-    const Plane_3& plane = planes[i++ % planes.size()];
-    const auto profile = slicer.profile_around(plane, plane.projection(Point_3(0, 0, 0.5)));
-    points += profile->points.size();
-    benchmark::DoNotOptimize(profile);
-  }
-  set_counters(state, mesh, points);
+  run_queries(state, mesh, planes.size(), [&](std::size_t k) {
+    return slicer.profile_around(planes[k], planes[k].projection(Point_3(0, 0, 0.5)))->points.size();
+  });
 }
 
 void profile_through(benchmark::State& state)
@@ -77,14 +80,9 @@ void profile_through(benchmark::State& state)
   const Mesh& mesh = tube(std::size_t(state.range(0)));
   const GCD::Profile_slicer<Mesh> slicer(mesh);
   const std::vector<Plane_3> planes = query_planes();
-  std::size_t i = 0, points = 0;
-  for (auto _ : state) {
-    const Plane_3& plane = planes[i++ % planes.size()];
-    const auto profile = slicer.profile_through(plane, plane.projection(Point_3(0.1, 0, 0.5)));
-    points += profile->points.size();
-    benchmark::DoNotOptimize(profile);
-  }
-  set_counters(state, mesh, points);
+  run_queries(state, mesh, planes.size(), [&](std::size_t k) {
+    return slicer.profile_through(planes[k], planes[k].projection(Point_3(0.1, 0, 0.5)))->points.size();
+  });
 }
 
 // The walk alone: the face the start point lies in is known, as it is for a surface
@@ -99,14 +97,9 @@ void profile_through_known_face(benchmark::State& state)
     const auto profile = slicer.profile_through(plane, plane.projection(Point_3(0.1, 0, 0.5)));
     starts.emplace_back(profile->points[0], profile->faces[0]);
   }
-  std::size_t i = 0, points = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ % planes.size();
-    const auto profile = slicer.profile_through(planes[k], starts[k].first, starts[k].second);
-    points += profile->points.size();
-    benchmark::DoNotOptimize(profile);
-  }
-  set_counters(state, mesh, points);
+  run_queries(state, mesh, planes.size(), [&](std::size_t k) {
+    return slicer.profile_through(planes[k], starts[k].first, starts[k].second)->points.size();
+  });
 }
 
 // The peer: CGAL's slicer, which finds every polyline of the plane with an AABB tree
@@ -116,14 +109,11 @@ void cgal_polygon_mesh_slicer(benchmark::State& state)
   const Mesh& mesh = tube(std::size_t(state.range(0)));
   const CGAL::Polygon_mesh_slicer<Mesh, Kernel> slicer(mesh);
   const std::vector<Plane_3> planes = query_planes();
-  std::size_t i = 0, points = 0;
-  for (auto _ : state) {
+  run_queries(state, mesh, planes.size(), [&](std::size_t k) {
     std::vector<std::vector<Point_3>> polylines;
-    slicer(planes[i++ % planes.size()], std::back_inserter(polylines));
-    points += polylines.empty() ? 0 : polylines[0].size();
-    benchmark::DoNotOptimize(polylines);
-  }
-  set_counters(state, mesh, points);
+    slicer(planes[k], std::back_inserter(polylines));
+    return polylines.empty() ? std::size_t(0) : polylines[0].size();
+  });
 }
 
 BENCHMARK(profile_around)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);

@@ -16,6 +16,8 @@ for argument in "$@"; do
 done
 
 jobs="$(nproc)"
+# Let ccache share its cache between clones in other folders (CI builds a fresh clone).
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 bash scripts/install_dependencies.sh
 
 echo "== stage 1: optimized build and tests"

@@ -21,6 +21,7 @@
 // the polyline of the other (both ways): sample-to-sample distances would add up to half
 // a sample spacing of noise for identical curves sampled with different phases.
 
+#include <CGAL/Generalized_cylinder_decomposition/internal/recursive_insertion.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
 
 #include <algorithm>
@@ -275,33 +276,20 @@ inline Profile_variation profile_variation(const std::vector<Section_points>& se
   for (std::size_t i = 1; i < n; ++i)
     arc_length[i] = arc_length[i - 1] + norm(sub(sections[i].axis_point, sections[i - 1].axis_point));
 
-  result.value = hausdorff_distance(curves.front(), curves.back());
-  result.control_profiles = {0, n - 1};
-  std::vector<std::pair<std::size_t, std::size_t>> pending{{0, n - 1}};
-  while (!pending.empty()) {
-    const auto [first, last] = pending.back();
-    pending.pop_back();
-    if (last <= first + 1) continue;
+  const Insertion insertion = recursive_insertion(0, n - 1, tolerance, [&](std::size_t first, std::size_t last) {
     const std::size_t offset = best_cyclic_offset(curves[first], curves[last]);
     const double span = arc_length[last] - arc_length[first];
-    double worst_error = 0.;
-    std::size_t worst = first;
+    std::pair<std::size_t, double> worst{first, 0.};
     for (std::size_t i = first + 1; i < last; ++i) {
       const double lambda = span > 0. ? (arc_length[i] - arc_length[first]) / span
                                       : double(i - first) / double(last - first);
       const double error = hausdorff_distance(curves[i], interpolate(curves[first], curves[last], offset, lambda));
-      if (error > worst_error) {
-        worst_error = error;
-        worst = i;
-      }
+      if (error > worst.second) worst = {i, error};
     }
-    if (worst_error <= tolerance) continue;
-    result.value += worst_error;
-    result.control_profiles.push_back(worst);
-    pending.emplace_back(first, worst);
-    pending.emplace_back(worst, last);
-  }
-  std::sort(result.control_profiles.begin(), result.control_profiles.end());
+    return worst;
+  });
+  result.value = hausdorff_distance(curves.front(), curves.back()) + insertion.inserted_error;
+  result.control_profiles = insertion.control;
   return result;
 }
 

@@ -9,9 +9,9 @@
 // The straightness term Es of the paper's equation (2): Douglas-Peucker on the axis
 // polyline, each inserted control point adding its distance to the approximation.
 
+#include <CGAL/Generalized_cylinder_decomposition/internal/recursive_insertion.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <utility>
@@ -35,29 +35,16 @@ inline Straightness straightness(const std::vector<Vec3>& axis, double descripti
   Straightness result;
   result.value = description_length;
   if (axis.empty()) return result;
-  result.control_points = {0, axis.size() - 1};
-  std::vector<std::pair<std::size_t, std::size_t>> pending{{0, axis.size() - 1}};
-  while (!pending.empty()) {
-    const auto [first, last] = pending.back();
-    pending.pop_back();
-    double farthest_distance = 0.;
-    std::size_t farthest = first;
+  const Insertion insertion = recursive_insertion(0, axis.size() - 1, tolerance, [&](std::size_t first, std::size_t last) {
+    std::pair<std::size_t, double> worst{first, 0.};
     for (std::size_t i = first + 1; i < last; ++i) {
       const double d = std::sqrt(squared_distance_to_segment(axis[i], axis[first], axis[last]));
-      if (d > farthest_distance) {
-        farthest_distance = d;
-        farthest = i;
-      }
+      if (d > worst.second) worst = {i, d};
     }
-    if (farthest_distance <= tolerance) continue;
-    result.value += farthest_distance;
-    result.control_points.push_back(farthest);
-    pending.emplace_back(first, farthest);
-    pending.emplace_back(farthest, last);
-  }
-  std::sort(result.control_points.begin(), result.control_points.end());
-  result.control_points.erase(std::unique(result.control_points.begin(), result.control_points.end()),
-                              result.control_points.end());
+    return worst;
+  });
+  result.value += insertion.inserted_error;
+  result.control_points = insertion.control;
   return result;
 }
 

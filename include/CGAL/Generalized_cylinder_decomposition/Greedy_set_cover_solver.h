@@ -1,0 +1,78 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_GREEDY_SET_COVER_SOLVER_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_GREEDY_SET_COVER_SOLVER_H
+
+#include <CGAL/Generalized_cylinder_decomposition/Exact_cover_solver.h>
+#include <CGAL/Generalized_cylinder_decomposition/Set_cover_result.h>
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+
+/*!
+\ingroup PkgGeneralizedCylinderDecompositionRef
+
+The solver of the overlapping cover: Chvatal's greedy weighted set cover. Chosen sets
+may overlap. It repeatedly takes the set of least cost per element it newly covers
+(ties to the lower index), until every element is covered; its cost is within a factor
+`H(largest set size)` of the cheapest cover. The result is never flagged as proven
+optimal; it is empty when some element is in no set.
+
+\cgalModels `CoverSolver`
+*/
+class Greedy_set_cover_solver
+{
+public:
+  /*!
+  returns a cover of the elements `0 .. number_of_elements - 1` by `sets`, whose costs
+  are `costs`, non-negative and finite.
+  */
+  Set_cover_result operator()(std::size_t number_of_elements, const std::vector<std::vector<std::size_t>>& sets,
+                              const std::vector<double>& costs) const
+  {
+    Exact_cover_solver::check(number_of_elements, sets, costs);
+    std::vector<bool> covered(number_of_elements, false), used(sets.size(), false);
+    std::size_t remaining = number_of_elements;
+    Set_cover cover;
+    while (remaining > 0) {
+      std::size_t best = sets.size();
+      double best_ratio = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < sets.size(); ++i) {
+        if (used[i]) continue;
+        std::size_t fresh = 0;
+        for (std::size_t e : sets[i]) fresh += !covered[e];
+        if (fresh == 0) continue;
+        const double ratio = costs[i] / double(fresh);
+        if (ratio < best_ratio) {
+          best_ratio = ratio;
+          best = i;
+        }
+      }
+      if (best == sets.size()) return Set_cover_result();
+      used[best] = true;
+      cover.cost += costs[best];
+      for (std::size_t e : sets[best])
+        if (!covered[e]) {
+          covered[e] = true;
+          --remaining;
+        }
+    }
+    for (std::size_t i = 0; i < sets.size(); ++i)
+      if (used[i]) cover.sets.push_back(i);
+    Set_cover_result result;
+    result.covers.push_back(std::move(cover));
+    return result;
+  }
+};
+
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_GREEDY_SET_COVER_SOLVER_H

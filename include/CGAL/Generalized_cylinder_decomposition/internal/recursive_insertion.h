@@ -1,0 +1,57 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_RECURSIVE_INSERTION_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_RECURSIVE_INSERTION_H
+
+// The Douglas-Peucker scheme that both terms of the cylindricity follow: between two
+// control indices, find the worst-approximated index; while its error exceeds the
+// tolerance, make it a control index and go on in both halves. The description length
+// added is the sum of the errors of the inserted indices.
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+struct Insertion
+{
+  std::vector<std::size_t> control;  // sorted, `first` and `last` included
+  double inserted_error = 0.;        // the sum of the errors of the inserted indices
+};
+
+// `worst_between(a, b)` returns the index strictly between a and b that is worst
+// approximated from a and b, with its error (an error of 0 when there is none).
+template <class WorstBetween>
+Insertion recursive_insertion(std::size_t first, std::size_t last, double tolerance, WorstBetween worst_between)
+{
+  Insertion result;
+  result.control = {first, last};
+  std::vector<std::pair<std::size_t, std::size_t>> pending{{first, last}};
+  while (!pending.empty()) {
+    const auto [a, b] = pending.back();
+    pending.pop_back();
+    if (b <= a + 1) continue;
+    const std::pair<std::size_t, double> worst = worst_between(a, b);
+    if (worst.second <= tolerance) continue;
+    result.inserted_error += worst.second;
+    result.control.push_back(worst.first);
+    pending.emplace_back(a, worst.first);
+    pending.emplace_back(worst.first, b);
+  }
+  std::sort(result.control.begin(), result.control.end());
+  result.control.erase(std::unique(result.control.begin(), result.control.end()), result.control.end());
+  return result;
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_RECURSIVE_INSERTION_H
