@@ -136,6 +136,25 @@ public:
   }
 
   /*!
+  calls `visitor(source, target, face)` for every segment of the profile that
+  `profile_through(plane, point, face)` returns, without building it: for callers that
+  only accumulate something along the profile, many times. Segments come in no
+  particular order; zero-length ones may come too. Returns whether the profile is closed,
+  or none when there is no profile.
+  */
+  template <class SegmentVisitor>
+  std::optional<bool> visit_profile_through(const Plane_3& plane, const Point_3& point, face_descriptor face,
+                                            SegmentVisitor&& visitor) const
+  {
+    if (tree_.empty()) return std::nullopt;
+    const Walker walker = make_walker(plane);
+    const std::optional<Segment> start = start_segment(walker, plane, point, face);
+    if (!start) return std::nullopt;
+    const auto visit = [&](const Segment& s) { visitor(walker.point(s.source), walker.point(s.target), s.face); };
+    return walker.traverse(*start, visit, visit);
+  }
+
+  /*!
   writes every connected cross-section of the mesh by `plane` to `out`, a model of
   `OutputIterator` accepting `Profile`. Their order depends only on the face indices of
   the mesh. The cost grows with the number of faces the plane crosses.
@@ -253,10 +272,18 @@ private:
 
   // The profile through the segment nearest to `point` among those of `hint`; failing
   // that, among those of the faces around its vertices; failing that, among all the faces
-  // the plane crosses.
+  // the plane crosses (start_segment).
   std::optional<Profile> profile_from(const Plane_3& plane, const Point_3& point, face_descriptor hint) const
   {
     const Walker walker = make_walker(plane);
+    const std::optional<Segment> start = start_segment(walker, plane, point, hint);
+    if (!start) return std::nullopt;
+    return walker.walk(*start);
+  }
+
+  std::optional<Segment> start_segment(const Walker& walker, const Plane_3& plane, const Point_3& point,
+                                       face_descriptor hint) const
+  {
     std::optional<Segment> start = nearest_segment(walker, std::vector<face_descriptor>{hint}, point);
     if (!start) {
       std::vector<face_descriptor> near_faces;
@@ -270,8 +297,7 @@ private:
       tree_.all_intersected_primitives(plane, std::back_inserter(crossed));
       start = nearest_segment(walker, crossed, point);
     }
-    if (!start) return std::nullopt;
-    return walker.walk(*start);
+    return start;
   }
 
   std::optional<Segment> nearest_segment(const Walker& walker, const std::vector<face_descriptor>& candidates,

@@ -213,14 +213,18 @@ public:
         a, gt_.construct_scaled_vector_3_object()(gt_.construct_vector_3_object()(a, b), t));
   }
 
-  // Follows the section both ways from `start` into a profile. When `visited` is given,
-  // the ids of the segments used are added to it and the walk stops at one already in it
-  // (all_profiles walks every loop once so).
+  // Follows the section both ways from `start`, calling `forward(segment)` for `start`
+  // and the segments after it, in order, then, unless the section closed,
+  // `backward(segment)` for the segments before it, in reverse order. Returns whether
+  // the section closed. When `visited` is given, the ids of the segments used are added
+  // to it and the walk stops at one already in it (all_profiles walks every loop once so).
   //
   // The walk stops on its own when it comes back to `start`. It could also enter a loop
   // that does not pass `start`, but only through a segment that leaves a vertex on the
   // plane, the one place where two walks can merge: those segments alone are remembered.
-  Profile_type walk(const Segment& start, std::unordered_set<std::size_t>* visited = nullptr) const
+  template <class Forward, class Backward>
+  bool traverse(const Segment& start, Forward&& forward, Backward&& backward,
+                std::unordered_set<std::size_t>* visited = nullptr) const
   {
     std::vector<std::size_t> from_vertices;
     const auto seen_before = [&](const Segment& s) {
@@ -231,23 +235,28 @@ public:
       from_vertices.push_back(i);
       return false;
     };
-    std::vector<Segment> forward_path;
-    forward_path.reserve(256);
-    forward_path.push_back(start);
+    forward(start);
     seen_before(start);
-    bool closed = false;
     for (std::optional<Segment> s = adjacent(start, true); s; s = adjacent(*s, true)) {
-      if (id(*s) == id(start)) { closed = true; break; }
+      if (id(*s) == id(start)) return true;
       if (seen_before(*s)) break;
-      forward_path.push_back(*s);
+      forward(*s);
     }
-    std::vector<Segment> backward_path;
-    if (!closed) {
-      for (std::optional<Segment> s = adjacent(start, false); s; s = adjacent(*s, false)) {
-        if (seen_before(*s)) break;
-        backward_path.push_back(*s);
-      }
+    for (std::optional<Segment> s = adjacent(start, false); s; s = adjacent(*s, false)) {
+      if (seen_before(*s)) break;
+      backward(*s);
     }
+    return false;
+  }
+
+  // The profile of the section through `start` (see traverse()).
+  Profile_type walk(const Segment& start, std::unordered_set<std::size_t>* visited = nullptr) const
+  {
+    std::vector<Segment> forward_path, backward_path;
+    forward_path.reserve(256);
+    const bool closed = traverse(
+        start, [&](const Segment& s) { forward_path.push_back(s); },
+        [&](const Segment& s) { backward_path.push_back(s); }, visited);
     std::reverse(backward_path.begin(), backward_path.end());
     backward_path.insert(backward_path.end(), forward_path.begin(), forward_path.end());
     return to_profile(backward_path, closed);

@@ -101,24 +101,45 @@ Profile_normals profile_normals(const Slicer& slicer, const Profile& profile, co
   return result;
 }
 
+// The length-weighted moments of the surface normals along a profile: all that the
+// direction of least variance needs, accumulated while the profile is followed, so that
+// the iterations build no profile.
+struct Normal_moments
+{
+  double weight = 0.;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  std::size_t segments = 0;
+};
+
+template <class Slicer>
+std::optional<Normal_moments> normal_moments(const Slicer& slicer, const typename Slicer::Plane_3& plane,
+                                             const typename Slicer::Point_3& point,
+                                             typename Slicer::face_descriptor face, const std::vector<Vec3>& normals)
+{
+  Normal_moments moments;
+  const auto found = slicer.visit_profile_through(
+      plane, point, face,
+      [&](const typename Slicer::Point_3& a, const typename Slicer::Point_3& b, typename Slicer::face_descriptor f) {
+        const double length = norm(sub(to_array(b), to_array(a)));
+        const Vec3& n = normals[get(slicer.face_index_map(), f)];
+        const Eigen::Vector3d e(n[0], n[1], n[2]);
+        moments.weight += length;
+        moments.first += length * e;
+        moments.second += length * e * e.transpose();
+        ++moments.segments;
+      });
+  if (!found) return std::nullopt;
+  return moments;
+}
+
 // The eigenvector of the smallest eigenvalue of the length-weighted covariance of the
 // normals, on the side of `previous`.
-inline std::optional<Vec3> least_variance_direction(const Profile_normals& profile, const Vec3& previous)
+inline std::optional<Vec3> least_variance_direction(const Normal_moments& moments, const Vec3& previous)
 {
-  double total = 0.;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < profile.normals.size(); ++i) {
-    mean += profile.lengths[i] * Eigen::Vector3d(profile.normals[i][0], profile.normals[i][1], profile.normals[i][2]);
-    total += profile.lengths[i];
-  }
-  if (!(total > 0.)) return std::nullopt;
-  mean /= total;
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < profile.normals.size(); ++i) {
-    const Eigen::Vector3d d =
-        Eigen::Vector3d(profile.normals[i][0], profile.normals[i][1], profile.normals[i][2]) - mean;
-    covariance += profile.lengths[i] * d * d.transpose();
-  }
+  if (!(moments.weight > 0.)) return std::nullopt;
+  const Eigen::Vector3d mean = moments.first / moments.weight;
+  const Eigen::Matrix3d covariance = moments.second - moments.weight * mean * mean.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   if (solver.info() != Eigen::Success) return std::nullopt;
   const Eigen::Vector3d e = solver.eigenvectors().col(0);
@@ -186,15 +207,13 @@ std::vector<Rosa_axis> rosa_axes(const Slicer& slicer, const Surface_sample<Face
   std::vector<Rosa_axis> axes;
   for (const Vec3& start : hemisphere_directions(parameters.initial_planes, sample.normal)) {
     Vec3 direction = start, before_previous = start, previous = start;
-    std::optional<Profile_normals> profile;
     bool converged = false;
     std::optional<std::size_t> known;
     for (std::size_t iteration = 0; iteration < parameters.maximum_iterations; ++iteration) {
-      const auto cut = slicer.profile_through(
-          Plane_3(point, Vector_3(direction[0], direction[1], direction[2])), point, sample.face);
-      if (!cut || cut->number_of_segments() < 3) break;
-      profile = profile_normals(slicer, *cut, normals);
-      const std::optional<Vec3> next = least_variance_direction(*profile, direction);
+      const auto moments = normal_moments(slicer, Plane_3(point, Vector_3(direction[0], direction[1], direction[2])),
+                                          point, sample.face, normals);
+      if (!moments || moments->segments < 3) break;
+      const std::optional<Vec3> next = least_variance_direction(*moments, direction);
       if (!next) break;
       const bool still = dot(*next, direction) >= converged_cosine;
       before_previous = previous;
@@ -221,10 +240,15 @@ std::vector<Rosa_axis> rosa_axes(const Slicer& slicer, const Surface_sample<Face
       ++axes[k].starts;
       continue;
     }
+    // The converged plane's profile, built this once, gives the axis point and radius.
+    const auto cut =
+        slicer.profile_through(Plane_3(point, Vector_3(direction[0], direction[1], direction[2])), point, sample.face);
+    if (!cut || cut->number_of_segments() < 3) continue;
+    const Profile_normals profile = profile_normals(slicer, *cut, normals);
     Rosa_axis axis;
     axis.direction = direction;
-    axis.axis_point = rosa_axis_point(*profile, sample.point, direction);
-    axis.radius = mean_distance(*profile, axis.axis_point);
+    axis.axis_point = rosa_axis_point(profile, sample.point, direction);
+    axis.radius = mean_distance(profile, axis.axis_point);
     axis.starts = 1;
     axes.push_back(axis);
   }
