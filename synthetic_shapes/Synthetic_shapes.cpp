@@ -250,6 +250,27 @@ Mesh in_canonical_order(const Mesh& mesh)
 
 }  // namespace
 
+// -- Motions ---------------------------------------------------------------------------
+
+Transformation rigid_motion(const Vector_3& axis, double angle, const Vector_3& translation)
+{
+  const Vector_3 k = normalized(axis);
+  const double c = std::cos(angle), s = std::sin(angle), t = 1. - c;
+  return Transformation(c + k.x() * k.x() * t, k.x() * k.y() * t - k.z() * s, k.x() * k.z() * t + k.y() * s,
+                        translation.x(), k.y() * k.x() * t + k.z() * s, c + k.y() * k.y() * t,
+                        k.y() * k.z() * t - k.x() * s, translation.y(), k.z() * k.x() * t - k.y() * s,
+                        k.z() * k.y() * t + k.x() * s, c + k.z() * k.z() * t, translation.z());
+}
+
+Transformation rotation_from_z(const Vector_3& direction)
+{
+  const Vector_3 d = normalized(direction);
+  const Vector_3 normal = CGAL::cross_product(Vector_3(0, 0, 1), d);
+  const double s = std::sqrt(normal.squared_length());
+  if (s < 1e-15) return d.z() > 0 ? Transformation(CGAL::IDENTITY) : rigid_motion(Vector_3(1, 0, 0), pi);
+  return rigid_motion(normal, std::atan2(s, d.z()));
+}
+
 // -- Profiles --------------------------------------------------------------------------
 
 Profile_curve circle(double radius)

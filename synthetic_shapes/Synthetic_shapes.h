@@ -11,6 +11,7 @@
 #ifndef GCD_SYNTHETIC_SHAPES_H
 #define GCD_SYNTHETIC_SHAPES_H
 
+#include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -27,6 +28,14 @@ using Point_3 = Kernel::Point_3;
 using Vector_3 = Kernel::Vector_3;
 using Mesh = CGAL::Surface_mesh<Point_3>;
 using face_descriptor = Mesh::Face_index;
+using Transformation = CGAL::Aff_transformation_3<Kernel>;
+
+/// The rotation by `angle` radians about the line through the origin along `axis`
+/// (Rodrigues' formula), then the translation by `translation`.
+Transformation rigid_motion(const Vector_3& axis, double angle, const Vector_3& translation = Vector_3(0, 0, 0));
+
+/// The rotation that takes +z to the direction of `direction`, about their common normal.
+Transformation rotation_from_z(const Vector_3& direction);
 
 /// Name of the face property that holds the ground-truth part of a face.
 inline const std::string& part_property_name()

@@ -5,7 +5,6 @@
 #include <CGAL/Generalized_cylinder_decomposition/Cylindricity_measure.h>
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
 
-#include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 
 #include <gtest/gtest.h>
@@ -159,7 +158,7 @@ TEST(Cylindricity_measure, BestCyclicOffsetAlignsShiftedSamples)
   EXPECT_NEAR(GCD::internal::hausdorff_distance(a, halfway), 0., 1e-15);
 }
 
-Mesh moved(const Mesh& mesh, const CGAL::Aff_transformation_3<Kernel>& motion)
+Mesh moved(const Mesh& mesh, const Synthetic_shapes::Transformation& motion)
 {
   Mesh copy = mesh;
   CGAL::Polygon_mesh_processing::transform(motion, copy);
@@ -169,12 +168,7 @@ Mesh moved(const Mesh& mesh, const CGAL::Aff_transformation_3<Kernel>& motion)
 TEST(Cylindricity_measure, RigidMotionsDoNotChangeTheValue)
 {
   // A rotation about (1, 2, 3) by 0.7 radians, then a translation.
-  const Vector_3 k = Vector_3(1, 2, 3) / std::sqrt(14.);
-  const double c = std::cos(0.7), s = std::sin(0.7);
-  const CGAL::Aff_transformation_3<Kernel> motion(
-      c + k.x() * k.x() * (1 - c), k.x() * k.y() * (1 - c) - k.z() * s, k.x() * k.z() * (1 - c) + k.y() * s, 0.3,
-      k.y() * k.x() * (1 - c) + k.z() * s, c + k.y() * k.y() * (1 - c), k.y() * k.z() * (1 - c) - k.x() * s, -1.2,
-      k.z() * k.x() * (1 - c) - k.y() * s, k.z() * k.y() * (1 - c) + k.x() * s, c + k.z() * k.z() * (1 - c), 2.5);
+  const auto motion = Synthetic_shapes::rigid_motion(Vector_3(1, 2, 3), 0.7, Vector_3(0.3, -1.2, 2.5));
   struct Case
   {
     Synthetic_shapes::Labeled_shape shape;

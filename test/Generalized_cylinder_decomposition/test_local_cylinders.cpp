@@ -8,7 +8,6 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/local_cylinders.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/surface_samples.h>
 
-#include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 
@@ -131,17 +130,8 @@ TEST(Local_cylinders, StraightCylindersInSeveralOrientations)
   for (const Vector_3& axis : axes) {
     // The unit tube along z, rotated so that its axis is `axis`.
     const Vector_3 t = axis / std::sqrt(axis.squared_length());
-    const Vector_3 k = CGAL::cross_product(Vector_3(0, 0, 1), t);
-    const double s = std::sqrt(k.squared_length()), c = t.z();
     Mesh mesh = Synthetic_shapes::straight_tube().mesh;
-    if (s > 1e-12) {
-      const Vector_3 u = k / s;
-      const CGAL::Aff_transformation_3<Kernel> rotation(
-          c + u.x() * u.x() * (1 - c), u.x() * u.y() * (1 - c) - u.z() * s, u.x() * u.z() * (1 - c) + u.y() * s,
-          u.y() * u.x() * (1 - c) + u.z() * s, c + u.y() * u.y() * (1 - c), u.y() * u.z() * (1 - c) - u.x() * s,
-          u.z() * u.x() * (1 - c) - u.y() * s, u.z() * u.y() * (1 - c) + u.x() * s, c + u.z() * u.z() * (1 - c));
-      CGAL::Polygon_mesh_processing::transform(rotation, mesh);
-    }
+    CGAL::Polygon_mesh_processing::transform(Synthetic_shapes::rotation_from_z(axis), mesh);
     const Stage stage = run_stage(mesh, 200);
     const GI::Vec3 true_axis = GI::to_array(t);
     std::size_t checked = 0;
