@@ -135,6 +135,7 @@ TEST(Local_cylinders, StraightCylindersInSeveralOrientations)
     const Stage stage = run_stage(mesh, 200);
     const GI::Vec3 true_axis = GI::to_array(t);
     std::size_t checked = 0;
+    double worst = 0.;
     for (std::size_t i = 0; i < stage.samples.size(); ++i) {
       const double height = GI::dot(stage.samples[i].point, true_axis);
       const double across = std::abs(GI::dot(stage.samples[i].normal, true_axis));
@@ -144,7 +145,10 @@ TEST(Local_cylinders, StraightCylindersInSeveralOrientations)
       for (const Cylinder* cylinder : cylinders_of(stage, i))
         best = std::min(best, angle_degrees(cylinder->direction, true_axis));
       EXPECT_LT(best, 1.) << "sample " << i << " of the tube along " << axis;
+      worst = std::max(worst, best);
     }
+    std::cout << "tube along " << axis << ": " << checked << " samples away from the caps, worst axis error "
+              << worst << " degrees\n";
     EXPECT_GT(checked, 50u);
   }
 }

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -89,6 +90,9 @@ TEST_F(Cylinder_slicing, GenericPlaneGivesOneClosedPolygon)
   EXPECT_TRUE(profile.closed);
   expect_well_formed(profile, shape.mesh, plane);
   const double polygon = regular_polygon_perimeter(0.1, 64);
+  std::cout << "profile of the 64-segment cylinder: " << profile.points.size() << " points, length "
+            << profile.length() << ", polygon " << polygon << ", relative difference "
+            << std::abs(profile.length() - polygon) / polygon << "\n";
   EXPECT_NEAR(profile.length(), polygon, 0.005 * polygon);
   EXPECT_GT(signed_area_about_z(profile), 0.) << "profiles turn counterclockwise about the plane normal";
 }
