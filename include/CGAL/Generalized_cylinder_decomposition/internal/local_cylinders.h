@@ -69,8 +69,9 @@ struct Local_cylinder
   std::vector<FaceDescriptor> faces;  // covered faces, sorted by face index
 };
 
-// The profiles along the axis through `center` with `direction`, each with its faces;
-// only the contiguous run of valid ones around the middle is returned.
+// The profiles along the axis through `center` with `direction`, each with its faces:
+// the contiguous run of valid ones around the middle. Profiles are cut from the middle
+// outwards, and each side stops at its first invalid one, since nothing past it is kept.
 template <class Slicer>
 std::vector<typename Slicer::Profile> profiles_along(const Slicer& slicer, const Vec3& center, const Vec3& direction,
                                                      double half_length, std::size_t count,
@@ -82,19 +83,20 @@ std::vector<typename Slicer::Profile> profiles_along(const Slicer& slicer, const
   std::vector<std::optional<typename Slicer::Profile>> cut(count);
   std::vector<Vec3> points(count);
   const Vector_3 normal(direction[0], direction[1], direction[2]);
-  for (std::size_t j = 0; j < count; ++j) {
+  const auto cut_at = [&](std::size_t j) {
     const double s = -half_length + 2. * half_length * double(j) / double(count - 1);
     points[j] = add(center, scale(direction, s));
     const Point_3 p(points[j][0], points[j][1], points[j][2]);
     bool encloses = false;
     cut[j] = slicer.profile_around(Plane_3(p, normal), p, &encloses);
     if (cut[j] && cut[j]->closed && !encloses) cut[j].reset();
-  }
+    return bool(cut[j]);
+  };
   const std::size_t middle = count / 2;
-  if (!cut[middle]) return {};
+  if (!cut_at(middle)) return {};
   std::size_t first = middle, last = middle;
-  while (first > 0 && cut[first - 1]) --first;
-  while (last + 1 < count && cut[last + 1]) ++last;
+  while (first > 0 && cut_at(first - 1)) --first;
+  while (last + 1 < count && cut_at(last + 1)) ++last;
   std::vector<typename Slicer::Profile> profiles;
   axis_points.clear();
   for (std::size_t j = first; j <= last; ++j) {
