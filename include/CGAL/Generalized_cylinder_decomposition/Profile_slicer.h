@@ -150,8 +150,30 @@ public:
     const Walker walker = make_walker(plane);
     const std::optional<Segment> start = start_segment(walker, plane, point, face);
     if (!start) return std::nullopt;
-    const auto visit = [&](const Segment& s) { visitor(walker.point(s.source), walker.point(s.target), s.face); };
-    return walker.traverse(*start, visit, visit);
+    // Consecutive segments share a node: its point, computed for one, serves the next
+    // (forward, the next one's source; backward, the previous one's target).
+    Point_3 shared_point;
+    typename Walker::Node shared_node;
+    bool has_shared = false;
+    const auto point_of = [&](const typename Walker::Node& node) {
+      if (has_shared && walker.same_node(node, shared_node)) return shared_point;
+      return walker.point(node);
+    };
+    const auto visit_forward = [&](const Segment& s) {
+      const Point_3 source = point_of(s.source);
+      shared_point = walker.point(s.target);
+      shared_node = s.target;
+      has_shared = true;
+      visitor(source, shared_point, s.face);
+    };
+    const auto visit_backward = [&](const Segment& s) {
+      const Point_3 target = point_of(s.target);
+      shared_point = walker.point(s.source);
+      shared_node = s.source;
+      has_shared = true;
+      visitor(shared_point, target, s.face);
+    };
+    return walker.traverse(*start, visit_forward, visit_backward);
   }
 
   /*!

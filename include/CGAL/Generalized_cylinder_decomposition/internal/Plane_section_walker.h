@@ -200,6 +200,13 @@ public:
     return num_faces(tm_) + 3 * f + position;
   }
 
+  // Whether two nodes are the same place: the same vertex, or crossings of the same edge.
+  bool same_node(const Node& a, const Node& b) const
+  {
+    if (a.is_vertex() || b.is_vertex()) return a.vertex == b.vertex;
+    return edge(a.halfedge, tm_) == edge(b.halfedge, tm_);
+  }
+
   Point_3 point(const Node& node) const
   {
     if (node.is_vertex()) return get(vpm_, node.vertex);
