@@ -54,6 +54,15 @@ public:
     return result;
   }
 
+  /*!
+  the same; the weights of the elements do not change an exact cover's cost.
+  */
+  Set_cover_result operator()(std::size_t number_of_elements, const std::vector<std::vector<std::size_t>>& sets,
+                              const std::vector<double>& costs, const std::vector<double>&) const
+  {
+    return (*this)(number_of_elements, sets, costs);
+  }
+
   std::size_t k() const { return k_; }
   std::size_t node_budget() const { return node_budget_; }
 

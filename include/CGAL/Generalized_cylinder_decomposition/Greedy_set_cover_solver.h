@@ -20,9 +20,11 @@ namespace Generalized_cylinder_decomposition {
 \ingroup PkgGeneralizedCylinderDecompositionRef
 
 The solver of the overlapping cover: Chvatal's greedy weighted set cover. Chosen sets
-may overlap. It repeatedly takes the set of least cost per element it newly covers
-(ties to the lower index), until every element is covered; its cost is within a factor
-`H(largest set size)` of the cheapest cover. The result is never flagged as proven
+may overlap. It repeatedly takes the set of least cost per weight of the elements it
+newly covers (ties to the lower index), until every element is covered; with unit
+weights its cost is within a factor `H(largest set size)` of the cheapest cover. The
+decomposition weighs each element (a block or a joint) by its area, so that a small
+joint does not make a set look cheap. The result is never flagged as proven
 optimal; it is empty when some element is in no set.
 
 \cgalModels `CoverSolver`
@@ -37,7 +39,18 @@ public:
   Set_cover_result operator()(std::size_t number_of_elements, const std::vector<std::vector<std::size_t>>& sets,
                               const std::vector<double>& costs) const
   {
+    return (*this)(number_of_elements, sets, costs, std::vector<double>(number_of_elements, 1.));
+  }
+
+  /*!
+  the same, each element `e` weighing `element_weights[e]` (positive).
+  */
+  Set_cover_result operator()(std::size_t number_of_elements, const std::vector<std::vector<std::size_t>>& sets,
+                              const std::vector<double>& costs, const std::vector<double>& element_weights) const
+  {
     Exact_cover_solver::check(number_of_elements, sets, costs);
+    if (element_weights.size() != number_of_elements)
+      throw Invalid_input("cover solver: one weight per element is needed");
     std::vector<bool> covered(number_of_elements, false), used(sets.size(), false);
     std::size_t remaining = number_of_elements;
     Set_cover cover;
@@ -46,10 +59,11 @@ public:
       double best_ratio = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < sets.size(); ++i) {
         if (used[i]) continue;
-        std::size_t fresh = 0;
-        for (std::size_t e : sets[i]) fresh += !covered[e];
-        if (fresh == 0) continue;
-        const double ratio = costs[i] / double(fresh);
+        double fresh = 0.;
+        for (std::size_t e : sets[i])
+          if (!covered[e]) fresh += element_weights[e] > 0. ? element_weights[e] : 1e-300;
+        if (fresh == 0.) continue;
+        const double ratio = costs[i] / fresh;
         if (ratio < best_ratio) {
           best_ratio = ratio;
           best = i;

@@ -22,16 +22,11 @@
 // result does not depend on the number of threads.
 
 #include <CGAL/Generalized_cylinder_decomposition/Cross_section.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/rosa.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/surface_samples.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/vector_math.h>
 
-#include <CGAL/tags.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <algorithm>
 #include <array>
@@ -67,6 +62,8 @@ struct Local_cylinder
   double radius = 0.;
   Evaluation evaluation;  // cylindricity, Es, Ev, the profiles and the axis
   std::vector<FaceDescriptor> faces;  // covered faces, sorted by face index
+  // the indices of the faces each profile of `evaluation.sections` crosses, sorted, unique
+  std::vector<std::vector<std::size_t>> section_faces;
 };
 
 // The profiles along the axis through `center` with `direction`, each with its faces:
@@ -186,6 +183,14 @@ local_cylinder(const Slicer& slicer, const Measure& measure, std::size_t sample_
   cylinder.radius = axis.radius;
   cylinder.faces = covered_faces(slicer, profiles, axis_points.front(), axis_points.back(),
                                  parameters.cover_radius_factor * largest_radius);
+  const auto face_index = slicer.face_index_map();
+  for (const auto& profile : profiles) {
+    std::vector<std::size_t> crossed;
+    for (auto f : profile.faces) crossed.push_back(get(face_index, f));
+    std::sort(crossed.begin(), crossed.end());
+    crossed.erase(std::unique(crossed.begin(), crossed.end()), crossed.end());
+    cylinder.section_faces.push_back(std::move(crossed));
+  }
   return cylinder;
 }
 
@@ -203,17 +208,7 @@ local_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<
       if (auto cylinder = local_cylinder(slicer, measure, i, axis, normalization_length, parameters))
         per_sample[i].push_back(std::move(*cylinder));
   };
-#ifdef CGAL_LINKED_WITH_TBB
-  if constexpr (std::is_convertible<ConcurrencyTag, Parallel_tag>::value) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples.size()),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                        for (std::size_t i = range.begin(); i != range.end(); ++i) process(i);
-                      });
-  } else
-#endif
-  {
-    for (std::size_t i = 0; i < samples.size(); ++i) process(i);
-  }
+  parallel_loop<ConcurrencyTag>(samples.size(), process);
   std::vector<Cylinder> cylinders;
   for (auto& list : per_sample)
     for (auto& cylinder : list) cylinders.push_back(std::move(cylinder));

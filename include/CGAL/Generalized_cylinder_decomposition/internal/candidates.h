@@ -1,0 +1,421 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_CANDIDATES_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_CANDIDATES_H
+
+// Candidate generalized cylinders of the exact cover (paper section 4, "Candidate GCs for
+// ECP"). The elements to cover are the building blocks and the joints.
+//
+// - A piece is a cylinder restricted to a connected set of its blocks, measured on the
+//   sections whose profiles lie mostly on those blocks: each cylinder whole, its parts
+//   outside and inside each cylinder it overlaps much (A - B, A and B with the axis of A),
+//   and each of its blocks alone, so that an exact cover always exists.
+// - A chain is pieces of different cylinders joined through the joints between them:
+//   the joint GC between two pieces is the bridge of their axes, through the joint. A
+//   chain is measured on the sections of its pieces in order, so the bend of its axis at
+//   the joint is priced by the straightness; the profiles inside a joint are not part of
+//   any cylinder (that is why it is a joint) and are not measured. A chain is kept, and
+//   grown further, only while it is cheaper than its pieces apart: criterion (5) again.
+// - A joint is never a candidate alone: each candidate may take any of the joints it
+//   borders, at no cost of its own, since the joint adds no description. Only a joint
+//   that borders no block (a shape with no cylinder at all) is a part by itself.
+
+#include <CGAL/Generalized_cylinder_decomposition/internal/building_blocks.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/measured_cylinder.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/parallel_loop.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+struct Candidate_parameters
+{
+  /// the cost of a part the measure cannot describe (fewer than two sections on it)
+  double unmeasured_cost = 1.;
+  /// the most pieces in a chain
+  std::size_t chain_length = 4;
+  /// joints a candidate borders beyond which only none, one or all of them are taken
+  std::size_t joint_subsets = 4;
+};
+
+template <class GeomTraits, class Evaluation>
+struct Candidate_description
+{
+  std::vector<std::uint32_t> cylinders;   // the cylinders of its pieces, in chain order
+  std::vector<std::uint32_t> blocks;      // sorted
+  std::vector<std::uint32_t> joints;      // the joints it bridges, sorted
+  Evaluation evaluation;                  // not valid for an unmeasured part
+  double cost = 0.;
+};
+
+struct Candidate
+{
+  std::vector<std::size_t> elements;  // blocks, then joints shifted by the number of blocks
+  std::size_t description = 0;
+  double cost = 0.;
+};
+
+template <class GeomTraits, class Evaluation>
+struct Candidate_set
+{
+  std::vector<Candidate_description<GeomTraits, Evaluation>> descriptions;
+  std::vector<Candidate> candidates;
+  std::size_t pieces = 0, chains = 0;
+};
+
+// Connected components of `blocks` (sorted) in the block adjacency.
+inline std::vector<std::vector<std::uint32_t>> block_components(const std::vector<std::uint32_t>& blocks,
+                                                                const Building_blocks& bb)
+{
+  std::vector<std::vector<std::uint32_t>> components;
+  std::set<std::uint32_t> left(blocks.begin(), blocks.end());
+  while (!left.empty()) {
+    std::vector<std::uint32_t> component, stack{*left.begin()};
+    left.erase(left.begin());
+    while (!stack.empty()) {
+      const std::uint32_t b = stack.back();
+      stack.pop_back();
+      component.push_back(b);
+      for (std::uint32_t n : bb.block_neighbours[b])
+        if (left.erase(n)) stack.push_back(n);
+    }
+    std::sort(component.begin(), component.end());
+    components.push_back(std::move(component));
+  }
+  return components;
+}
+
+// The pieces: (cylinder, connected set of its blocks), each once.
+inline std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>>
+piece_block_sets(std::size_t cylinder_count, const Building_blocks& bb, std::vector<bool>& chainable)
+{
+  std::vector<std::vector<std::uint32_t>> blocks_of(cylinder_count);
+  for (std::uint32_t b = 0; b < bb.blocks.size(); ++b)
+    for (std::uint32_t c : bb.block_cylinders[b]) blocks_of[c].push_back(b);
+  std::set<std::pair<std::uint32_t, std::vector<std::uint32_t>>> seen;
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> pieces;
+  const auto add = [&](std::uint32_t c, const std::vector<std::uint32_t>& blocks, bool chain) {
+    for (auto& component : block_components(blocks, bb))
+      if (seen.insert({c, component}).second) {
+        pieces.emplace_back(c, std::move(component));
+        chainable.push_back(chain);
+      }
+  };
+  for (std::uint32_t c = 0; c < cylinder_count; ++c) add(c, blocks_of[c], true);
+  for (const auto& [a, b] : bb.large_overlaps)
+    for (const auto& [x, y] : {std::pair{a, b}, std::pair{b, a}}) {
+      std::vector<std::uint32_t> only, shared;
+      std::set_difference(blocks_of[x].begin(), blocks_of[x].end(), blocks_of[y].begin(), blocks_of[y].end(),
+                          std::back_inserter(only));
+      std::set_intersection(blocks_of[x].begin(), blocks_of[x].end(), blocks_of[y].begin(), blocks_of[y].end(),
+                            std::back_inserter(shared));
+      add(x, only, true);
+      add(x, shared, true);
+    }
+  for (std::uint32_t c = 0; c < cylinder_count; ++c)
+    for (std::uint32_t b : blocks_of[c]) add(c, {b}, false);
+  return pieces;
+}
+
+template <class GeomTraits>
+Vec3 end_point(const std::vector<Dense_section<GeomTraits>>& sections, bool last)
+{
+  return section_point(last ? sections.back() : sections.front());
+}
+
+template <class ConcurrencyTag, class Measure, class Cylinder>
+class Candidate_builder
+{
+  using Geom_traits = typename Measure::Geom_traits;
+  using Evaluation = typename Measure::Evaluation;
+  using Sections = std::vector<Dense_section<Geom_traits>>;
+  using Description = Candidate_description<Geom_traits, Evaluation>;
+
+  struct Piece
+  {
+    std::uint32_t cylinder;
+    std::vector<std::uint32_t> blocks;
+    std::vector<std::uint32_t> joints;  // bordering joints, sorted
+    Sections sections;
+    std::size_t description;
+    bool chainable;
+  };
+
+  struct Chain
+  {
+    std::vector<std::size_t> pieces;
+    std::vector<std::uint32_t> joints;
+    Sections sections;  // oriented: the last piece's exit end last
+    double cost;
+  };
+
+public:
+  Candidate_builder(const Measure& measure, const std::vector<Cylinder>& cylinders, const Building_blocks& bb,
+                    const std::vector<Vec3>& joint_centroids, double normalization_length,
+                    const Candidate_parameters& parameters)
+    : measure_(measure), cylinders_(cylinders), bb_(bb), joint_centroids_(joint_centroids),
+      normalization_length_(normalization_length), parameters_(parameters)
+  {}
+
+  Candidate_set<Geom_traits, Evaluation> build()
+  {
+    make_pieces();
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      const Piece& piece = pieces_[p];
+      add_with_joints(piece.description, piece.blocks, {}, piece.joints);
+    }
+    make_chains();
+    for (std::uint32_t j = 0; j < bb_.joints.size(); ++j)
+      if (bb_.joint_blocks[j].empty()) {
+        Description d;
+        d.joints = {j};
+        d.cost = parameters_.unmeasured_cost;
+        result_.descriptions.push_back(std::move(d));
+        add_candidate(result_.descriptions.size() - 1, {}, {j});
+      }
+    result_.pieces = pieces_.size();
+    return std::move(result_);
+  }
+
+private:
+  double cost_of(const Evaluation& e) const
+  {
+    return e.is_valid ? e.cylindricity : parameters_.unmeasured_cost;
+  }
+
+  void make_pieces()
+  {
+    std::vector<bool> chainable;
+    const auto sets = piece_block_sets(cylinders_.size(), bb_, chainable);
+    std::vector<std::vector<std::uint32_t>> joints_of_block(bb_.blocks.size());
+    for (std::uint32_t j = 0; j < bb_.joints.size(); ++j)
+      for (std::uint32_t b : bb_.joint_blocks[j]) joints_of_block[b].push_back(j);
+    pieces_.resize(sets.size());
+    std::vector<Evaluation> evaluations(sets.size());
+    parallel_loop<ConcurrencyTag>(sets.size(), [&](std::size_t p) {
+      Piece& piece = pieces_[p];
+      piece.cylinder = sets[p].first;
+      piece.blocks = sets[p].second;
+      piece.chainable = chainable[p];
+      piece.sections = sections_on(cylinders_[piece.cylinder].sections, [&](std::size_t f) {
+        const int b = bb_.face_block[f];
+        return b >= 0 && std::binary_search(piece.blocks.begin(), piece.blocks.end(), std::uint32_t(b));
+      });
+      evaluations[p] = measure_sections(measure_, piece.sections, normalization_length_);
+      for (std::uint32_t b : piece.blocks)
+        piece.joints.insert(piece.joints.end(), joints_of_block[b].begin(), joints_of_block[b].end());
+      std::sort(piece.joints.begin(), piece.joints.end());
+      piece.joints.erase(std::unique(piece.joints.begin(), piece.joints.end()), piece.joints.end());
+    });
+    for (std::size_t p = 0; p < sets.size(); ++p) {
+      Description d;
+      d.cylinders = {pieces_[p].cylinder};
+      d.blocks = pieces_[p].blocks;
+      d.cost = cost_of(evaluations[p]);
+      d.evaluation = std::move(evaluations[p]);
+      pieces_[p].description = result_.descriptions.size();
+      result_.descriptions.push_back(std::move(d));
+    }
+  }
+
+  // The candidate of `description` with the blocks and bridged joints, and with each
+  // allowed subset of the other joints it borders.
+  void add_with_joints(std::size_t description, const std::vector<std::uint32_t>& blocks,
+                       const std::vector<std::uint32_t>& bridged, const std::vector<std::uint32_t>& bordering)
+  {
+    std::vector<std::uint32_t> free;
+    std::set_difference(bordering.begin(), bordering.end(), bridged.begin(), bridged.end(), std::back_inserter(free));
+    std::vector<std::vector<std::uint32_t>> subsets;
+    if (free.size() <= parameters_.joint_subsets) {
+      for (std::size_t mask = 0; mask < (std::size_t(1) << free.size()); ++mask) {
+        std::vector<std::uint32_t> subset;
+        for (std::size_t k = 0; k < free.size(); ++k)
+          if (mask & (std::size_t(1) << k)) subset.push_back(free[k]);
+        subsets.push_back(std::move(subset));
+      }
+    } else {
+      subsets.push_back({});
+      for (std::uint32_t j : free) subsets.push_back({j});
+      subsets.push_back(free);
+    }
+    for (auto& subset : subsets) {
+      std::vector<std::uint32_t> joints = bridged;
+      joints.insert(joints.end(), subset.begin(), subset.end());
+      std::sort(joints.begin(), joints.end());
+      add_candidate(description, blocks, joints);
+    }
+  }
+
+  void add_candidate(std::size_t description, const std::vector<std::uint32_t>& blocks,
+                     const std::vector<std::uint32_t>& joints)
+  {
+    Candidate candidate;
+    for (std::uint32_t b : blocks) candidate.elements.push_back(b);
+    for (std::uint32_t j : joints) candidate.elements.push_back(bb_.blocks.size() + j);
+    std::sort(candidate.elements.begin(), candidate.elements.end());
+    candidate.description = description;
+    candidate.cost = result_.descriptions[description].cost;
+    // of two candidates over the same elements, the cheaper is the only one worth keeping
+    const auto found = best_over_.find(candidate.elements);
+    if (found != best_over_.end()) {
+      if (!(candidate.cost < result_.candidates[found->second].cost)) return;
+      result_.candidates[found->second] = std::move(candidate);
+      return;
+    }
+    best_over_.emplace(candidate.elements, result_.candidates.size());
+    result_.candidates.push_back(std::move(candidate));
+  }
+
+  // `sections` of a piece in the order that ends nearest to `toward` (or starts there).
+  static Sections oriented(Sections sections, const Vec3& toward, bool end_there)
+  {
+    const bool last_nearer =
+        norm(sub(end_point(sections, true), toward)) <= norm(sub(end_point(sections, false), toward));
+    if (last_nearer != end_there) std::reverse(sections.begin(), sections.end());
+    return sections;
+  }
+
+  static bool disjoint(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b)
+  {
+    for (auto i = a.begin(), j = b.begin(); i != a.end() && j != b.end();) {
+      if (*i < *j) ++i;
+      else if (*j < *i) ++j;
+      else return false;
+    }
+    return true;
+  }
+
+  std::vector<std::uint32_t> chain_blocks(const Chain& chain) const
+  {
+    std::vector<std::uint32_t> blocks;
+    for (std::size_t p : chain.pieces) blocks.insert(blocks.end(), pieces_[p].blocks.begin(), pieces_[p].blocks.end());
+    std::sort(blocks.begin(), blocks.end());
+    return blocks;
+  }
+
+  // The chains that extend `chain` by one joint and one piece at its last end.
+  std::vector<Chain> extensions(const Chain& chain) const
+  {
+    std::vector<Chain> grown;
+    const Piece& last = pieces_[chain.pieces.back()];
+    if (last.sections.size() < 2) return grown;
+    const std::vector<std::uint32_t> blocks = chain_blocks(chain);
+    const Vec3 exit = section_point(chain.sections.back());
+    const Vec3 entry = end_point(last.sections, false) == exit ? end_point(last.sections, true)
+                                                                : end_point(last.sections, false);
+    for (std::uint32_t j : last.joints) {
+      if (std::binary_search(chain.joints.begin(), chain.joints.end(), j)) continue;
+      const Vec3& c = joint_centroids_[j];
+      // a chain goes on through the far end of its last piece, never back
+      if (chain.pieces.size() > 1 && !(norm(sub(exit, c)) < norm(sub(entry, c)))) continue;
+      for (std::size_t q : pieces_by_joint_[j]) {
+        const Piece& next = pieces_[q];
+        if (!disjoint(next.blocks, blocks) || next.sections.size() < 2) continue;
+        Chain extended;
+        extended.pieces = chain.pieces;
+        extended.pieces.push_back(q);
+        extended.joints = chain.joints;
+        extended.joints.insert(std::lower_bound(extended.joints.begin(), extended.joints.end(), j), j);
+        extended.sections = chain.pieces.size() > 1 ? chain.sections : oriented(chain.sections, c, true);
+        const Sections tail = oriented(next.sections, c, false);
+        extended.sections.insert(extended.sections.end(), tail.begin(), tail.end());
+        orient_along_axis(extended.sections);
+        grown.push_back(std::move(extended));
+      }
+    }
+    return grown;
+  }
+
+  void make_chains()
+  {
+    pieces_by_joint_.assign(bb_.joints.size(), {});
+    for (std::size_t p = 0; p < pieces_.size(); ++p)
+      if (pieces_[p].chainable)
+        for (std::uint32_t j : pieces_[p].joints) pieces_by_joint_[j].push_back(p);
+    std::vector<Chain> frontier;
+    for (std::size_t p = 0; p < pieces_.size(); ++p)
+      if (pieces_[p].chainable && pieces_[p].sections.size() >= 2)
+        frontier.push_back(Chain{{p}, {}, pieces_[p].sections, result_.descriptions[pieces_[p].description].cost});
+    std::set<std::vector<std::size_t>> seen;
+    for (std::size_t length = 2; length <= parameters_.chain_length && !frontier.empty(); ++length) {
+      std::vector<Chain> next;
+      for (const Chain& chain : frontier)
+        for (Chain& grown : extensions(chain)) {
+          std::vector<std::size_t> key = grown.pieces;
+          if (key.front() > key.back()) std::reverse(key.begin(), key.end());
+          if (seen.insert(key).second) next.push_back(std::move(grown));
+        }
+      std::vector<Evaluation> evaluations(next.size());
+      parallel_loop<ConcurrencyTag>(next.size(), [&](std::size_t k) {
+        evaluations[k] = measure_sections(measure_, next[k].sections, normalization_length_);
+      });
+      frontier.clear();
+      for (std::size_t k = 0; k < next.size(); ++k) {
+        if (!evaluations[k].is_valid) continue;
+        Chain& chain = next[k];
+        const double apart = prefix_cost(chain) + result_.descriptions[pieces_[chain.pieces.back()].description].cost;
+        chain.cost = evaluations[k].cylindricity;
+        if (!(chain.cost < apart)) continue;
+        add_chain(chain, std::move(evaluations[k]));
+        frontier.push_back(std::move(chain));
+      }
+    }
+  }
+
+  // the cost of the chain without its last piece
+  double prefix_cost(const Chain& chain) const
+  {
+    const std::vector<std::size_t> prefix(chain.pieces.begin(), chain.pieces.end() - 1);
+    const auto found = chain_cost_.find(prefix);
+    return found != chain_cost_.end() ? found->second : result_.descriptions[pieces_[prefix.front()].description].cost;
+  }
+
+  void add_chain(const Chain& chain, Evaluation evaluation)
+  {
+    chain_cost_[chain.pieces] = chain.cost;
+    Description d;
+    std::vector<std::uint32_t> bordering;
+    for (std::size_t p : chain.pieces) {
+      d.cylinders.push_back(pieces_[p].cylinder);
+      bordering.insert(bordering.end(), pieces_[p].joints.begin(), pieces_[p].joints.end());
+    }
+    std::sort(bordering.begin(), bordering.end());
+    bordering.erase(std::unique(bordering.begin(), bordering.end()), bordering.end());
+    d.blocks = chain_blocks(chain);
+    d.joints = chain.joints;
+    d.cost = chain.cost;
+    d.evaluation = std::move(evaluation);
+    result_.descriptions.push_back(std::move(d));
+    ++result_.chains;
+    const auto& stored = result_.descriptions.back();
+    add_with_joints(result_.descriptions.size() - 1, stored.blocks, stored.joints, bordering);
+  }
+
+  const Measure& measure_;
+  const std::vector<Cylinder>& cylinders_;
+  const Building_blocks& bb_;
+  const std::vector<Vec3>& joint_centroids_;
+  double normalization_length_;
+  Candidate_parameters parameters_;
+  std::vector<Piece> pieces_;
+  std::vector<std::vector<std::size_t>> pieces_by_joint_;
+  std::map<std::vector<std::size_t>, double> chain_cost_;
+  std::map<std::vector<std::size_t>, std::size_t> best_over_;
+  Candidate_set<Geom_traits, Evaluation> result_;
+};
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_CANDIDATES_H

@@ -1,0 +1,45 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PARALLEL_LOOP_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PARALLEL_LOOP_H
+
+// `process(i)` for every i in [0, count), on TBB's threads when the concurrency tag asks
+// for it and TBB is there. Each call must write only to its own slot of the output, so
+// that the result does not depend on the number of threads.
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <cstddef>
+#include <type_traits>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+template <class ConcurrencyTag, class Process>
+void parallel_loop(std::size_t count, const Process& process)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr (std::is_convertible<ConcurrencyTag, Parallel_tag>::value) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) process(i);
+    });
+    return;
+  }
+#endif
+  for (std::size_t i = 0; i < count; ++i) process(i);
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_PARALLEL_LOOP_H
