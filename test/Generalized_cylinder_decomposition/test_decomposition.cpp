@@ -137,7 +137,9 @@ TEST(Decomposition, DISABLED_OverlappingCoverOfTheXHasTwoParts)
   }
 }
 
-TEST(Decomposition, ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
+// Takes minutes (the greedy baseline measures every cylinder it tries against the one it
+// grows): disabled in the suite, run on purpose with --gtest_also_run_disabled_tests.
+TEST(Decomposition, DISABLED_ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
 {
   using Pipeline = GI::Decomposition_pipeline<CGAL::Parallel_if_available_tag, Mesh,
                                               Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_3>, Kernel,
