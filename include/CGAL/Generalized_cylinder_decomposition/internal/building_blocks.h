@@ -54,7 +54,6 @@ struct Building_blocks
   std::vector<std::vector<std::uint32_t>> joint_blocks;  // blocks bordering each joint, sorted
   std::vector<std::pair<std::uint32_t, std::uint32_t>> large_overlaps;  // pairs of cylinders
   std::vector<int> face_block;  // -1 when in a joint
-  std::vector<int> face_joint;  // -1 when in a block
 };
 
 // Connected regions of the faces for which `key` is not -1, of equal key.
@@ -99,22 +98,18 @@ template <class Cylinder>
 std::vector<Cylinder> drop_contained(std::vector<Cylinder> cylinders, const std::vector<double>& area,
                                      std::size_t face_count, double containment)
 {
-  std::vector<std::vector<std::uint32_t>> covering(face_count);
-  for (std::size_t c = 0; c < cylinders.size(); ++c)
-    for (std::size_t f : cylinders[c].faces) covering[f].push_back(std::uint32_t(c));
-  const auto larger = [&](std::size_t a, std::size_t b) {
-    const double x = faces_area(cylinders[a].faces, area), y = faces_area(cylinders[b].faces, area);
-    return x > y || (x == y && a < b);
-  };
+  const auto covering = face_incidence(cylinders, face_count);
+  std::vector<double> own(cylinders.size());
+  for (std::size_t c = 0; c < cylinders.size(); ++c) own[c] = faces_area(cylinders[c].faces, area);
+  const auto larger = [&](std::size_t a, std::size_t b) { return own[a] > own[b] || (own[a] == own[b] && a < b); };
   std::vector<bool> dropped(cylinders.size(), false);
   for (std::size_t c = 0; c < cylinders.size(); ++c) {
     std::map<std::uint32_t, double> shared;
     for (std::size_t f : cylinders[c].faces)
       for (std::uint32_t d : covering[f])
         if (d != c) shared[d] += area[f];
-    const double own = faces_area(cylinders[c].faces, area);
     for (const auto& [d, a] : shared)
-      if (a >= containment * own && larger(d, c)) dropped[c] = true;
+      if (a >= containment * own[c] && larger(d, c)) dropped[c] = true;
   }
   std::vector<Cylinder> kept;
   for (std::size_t c = 0; c < cylinders.size(); ++c)
@@ -143,7 +138,7 @@ std::vector<bool> described_regions(const std::vector<Cylinder>& cylinders, cons
 }
 
 template <class Cylinder>
-Building_blocks building_blocks(std::vector<Cylinder>& cylinders, const std::vector<std::vector<std::size_t>>& neighbours,
+Building_blocks building_blocks(const std::vector<Cylinder>& cylinders, const std::vector<std::vector<std::size_t>>& neighbours,
                                 const std::vector<double>& area, const Building_block_parameters& parameters)
 {
   const std::size_t face_count = neighbours.size();
@@ -151,9 +146,7 @@ Building_blocks building_blocks(std::vector<Cylinder>& cylinders, const std::vec
   for (double a : area) total_area += a;
 
   // overlaps of pairs, by area
-  std::vector<std::vector<std::uint32_t>> covering(face_count);
-  for (std::size_t c = 0; c < cylinders.size(); ++c)
-    for (std::size_t f : cylinders[c].faces) covering[f].push_back(std::uint32_t(c));
+  std::vector<std::vector<std::uint32_t>> covering = face_incidence(cylinders, face_count);
   std::map<std::pair<std::uint32_t, std::uint32_t>, double> overlap;
   for (std::size_t f = 0; f < face_count; ++f)
     for (std::size_t i = 0; i < covering[f].size(); ++i)
@@ -210,7 +203,6 @@ Building_blocks building_blocks(std::vector<Cylinder>& cylinders, const std::vec
     if (result.face_block[f] < 0) uncovered[f] = 0;
   std::vector<int> joint_of;
   std::vector<Region> joints = connected_regions(uncovered, neighbours, area, joint_of);
-  result.face_joint.assign(face_count, -1);
   for (Region& joint : joints) {
     std::map<std::uint32_t, std::size_t> border;  // block -> shared edges
     for (std::size_t f : joint.faces)
@@ -236,7 +228,6 @@ Building_blocks building_blocks(std::vector<Cylinder>& cylinders, const std::vec
     }
     std::vector<std::uint32_t> bordering_blocks;
     for (const auto& [b, edges] : border) bordering_blocks.push_back(b);
-    for (std::size_t f : joint.faces) result.face_joint[f] = int(result.joints.size());
     result.joint_blocks.push_back(std::move(bordering_blocks));
     result.joints.push_back(std::move(joint));
   }

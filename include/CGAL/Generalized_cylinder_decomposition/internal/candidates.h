@@ -70,7 +70,7 @@ struct Candidate_set
 {
   std::vector<Candidate_description<GeomTraits, Evaluation>> descriptions;
   std::vector<Candidate> candidates;
-  std::size_t pieces = 0, chains = 0;
+  std::size_t chains = 0;
 };
 
 // Connected components of `blocks` (sorted) in the block adjacency.
@@ -183,7 +183,6 @@ public:
         result_.descriptions.push_back(std::move(d));
         add_candidate(result_.descriptions.size() - 1, {}, {j});
       }
-    result_.pieces = pieces_.size();
     return std::move(result_);
   }
 

@@ -101,8 +101,7 @@ public:
 
   void build_local_cylinders()
   {
-    Local_cylinder_parameters local = parameters_.local;
-    local_ = local_cylinders<ConcurrencyTag>(slicer_, measure_, samples_, normalization_length_, local);
+    local_ = local_cylinders<ConcurrencyTag>(slicer_, measure_, samples_, normalization_length_, parameters_.local);
     statistics_.local_cylinders = local_.size();
     statistics_.local_cylinder_seconds = clock_.seconds();
   }
@@ -224,13 +223,8 @@ public:
   double section_spacing() const { return spacing_; }
   const Slicer& slicer() const { return slicer_; }
   const Measure& measure() const { return measure_; }
-  const std::vector<Local>& local() const { return local_; }
-  const std::vector<Cylinder>& non_local() const { return non_local_; }
-  const Building_blocks& blocks() const { return blocks_; }
-  const Candidates& candidates() const { return candidates_; }
   const std::vector<face_descriptor>& face_list() const { return face_list_; }
   const std::vector<std::vector<std::size_t>>& face_neighbours_by_index() const { return neighbours_; }
-  const std::vector<double>& face_areas() const { return area_; }
 
 private:
   double bounding_box_diagonal() const

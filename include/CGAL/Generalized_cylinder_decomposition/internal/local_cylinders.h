@@ -22,6 +22,7 @@
 // result does not depend on the number of threads.
 
 #include <CGAL/Generalized_cylinder_decomposition/Cross_section.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/measured_cylinder.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/rosa.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/surface_samples.h>
@@ -183,14 +184,8 @@ local_cylinder(const Slicer& slicer, const Measure& measure, std::size_t sample_
   cylinder.radius = axis.radius;
   cylinder.faces = covered_faces(slicer, profiles, axis_points.front(), axis_points.back(),
                                  parameters.cover_radius_factor * largest_radius);
-  const auto face_index = slicer.face_index_map();
-  for (const auto& profile : profiles) {
-    std::vector<std::size_t> crossed;
-    for (auto f : profile.faces) crossed.push_back(get(face_index, f));
-    std::sort(crossed.begin(), crossed.end());
-    crossed.erase(std::unique(crossed.begin(), crossed.end()), crossed.end());
-    cylinder.section_faces.push_back(std::move(crossed));
-  }
+  for (const auto& profile : profiles)
+    cylinder.section_faces.push_back(face_indices(profile.faces, slicer.face_index_map()));
   return cylinder;
 }
 

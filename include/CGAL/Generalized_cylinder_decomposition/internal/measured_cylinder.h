@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -42,7 +43,6 @@ struct Measured_cylinder
   std::vector<Dense_section<GeomTraits>> sections;  // along the axis
   std::vector<std::size_t> faces;                   // covered face indices, sorted
   Evaluation evaluation;
-  std::size_t members = 1;  // local cylinders merged into it
 
   double cylindricity() const { return evaluation.is_valid ? evaluation.cylindricity : std::numeric_limits<double>::infinity(); }
 };
@@ -57,6 +57,32 @@ template <class GeomTraits>
 Vec3 section_direction(const Dense_section<GeomTraits>& s)
 {
   return normalized(to_array(s.section.axis_direction));
+}
+
+inline void sort_unique(std::vector<std::size_t>& v)
+{
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// The indices of `faces`, sorted, each once.
+template <class FaceRange, class FaceIndexMap>
+std::vector<std::size_t> face_indices(const FaceRange& faces, FaceIndexMap face_index)
+{
+  std::vector<std::size_t> indices;
+  for (auto f : faces) indices.push_back(get(face_index, f));
+  sort_unique(indices);
+  return indices;
+}
+
+// For every face, the cylinders that cover it, in increasing order.
+template <class Cylinder>
+std::vector<std::vector<std::uint32_t>> face_incidence(const std::vector<Cylinder>& cylinders, std::size_t face_count)
+{
+  std::vector<std::vector<std::uint32_t>> covering(face_count);
+  for (std::size_t c = 0; c < cylinders.size(); ++c)
+    for (std::size_t f : cylinders[c].faces) covering[f].push_back(std::uint32_t(c));
+  return covering;
 }
 
 inline std::vector<std::size_t> sorted_union(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)
@@ -169,11 +195,7 @@ bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent,
   const auto profile = slicer.profile_around(Plane_3(point, normal), point, &encloses);
   if (!profile || (profile->closed && !encloses)) return false;
   out.section = Cross_section<GeomTraits>{point, normal, profile->points, profile->closed};
-  out.faces.clear();
-  const auto face_index = slicer.face_index_map();
-  for (auto f : profile->faces) out.faces.push_back(get(face_index, f));
-  std::sort(out.faces.begin(), out.faces.end());
-  out.faces.erase(std::unique(out.faces.begin(), out.faces.end()), out.faces.end());
+  out.faces = face_indices(profile->faces, slicer.face_index_map());
   center_on_profile(out);
   return true;
 }

@@ -61,22 +61,10 @@ Cylinder merged_cylinder(const Slicer& slicer, const Measure& measure, const Cyl
   merged.faces = sorted_union(a.faces, b.faces);
   std::vector<std::size_t> crossed;
   for (const auto& s : merged.sections) crossed.insert(crossed.end(), s.faces.begin(), s.faces.end());
-  std::sort(crossed.begin(), crossed.end());
-  crossed.erase(std::unique(crossed.begin(), crossed.end()), crossed.end());
+  sort_unique(crossed);
   merged.faces = sorted_union(merged.faces, crossed);
   merged.evaluation = measure_sections(measure, merged.sections, normalization_length);
-  merged.members = a.members + b.members;
   return merged;
-}
-
-// For every face, the cylinders that cover it.
-template <class Cylinder>
-std::vector<std::vector<std::uint32_t>> face_incidence(const std::vector<Cylinder>& cylinders, std::size_t face_count)
-{
-  std::vector<std::vector<std::uint32_t>> covering(face_count);
-  for (std::size_t c = 0; c < cylinders.size(); ++c)
-    for (std::size_t f : cylinders[c].faces) covering[f].push_back(std::uint32_t(c));
-  return covering;
 }
 
 // The pairs (i < j) of cylinders whose covers share a face or an edge.
