@@ -8,8 +8,8 @@
 
 // The baseline of the paper's Figures 7 and 19: purely local growing. The local cylinder
 // of lowest cylindricity not used yet is the seed; it takes, one at a time, the cheapest
-// unused local cylinder it overlaps or touches that passes criterion (5), until none
-// does; then the next seed. Each face goes to the first grown cylinder that covers it.
+// unused local cylinder it overlaps or touches that passes criterion (5), each tried once
+// per seed, until none does; then the next seed. Each face goes to the first grown cylinder that covers it.
 // Its objective, the sum of the cylindricities of the grown cylinders that got faces, is
 // what the exact cover is compared with on the same local cylinders.
 
@@ -18,7 +18,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <numeric>
+#include <set>
 #include <vector>
 
 namespace CGAL {
@@ -47,37 +49,46 @@ Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure
   std::stable_sort(order.begin(), order.end(), cheaper);
   std::vector<bool> used(local.size(), false);
   std::vector<Cylinder> grown;
+  // the cover only grows, so the unused local cylinders it overlaps or touches are kept
+  // as a frontier, cheapest first, extended by the faces each merge adds
+  std::vector<std::size_t> scanned(neighbours.size(), std::size_t(-1));
   for (std::size_t seed : order) {
     if (used[seed]) continue;
     used[seed] = true;
     Cylinder current = local[seed];
-    std::vector<bool> rejected(local.size(), false);
-    for (;;) {
-      std::vector<std::size_t> touching;
-      for (std::size_t f : current.faces) {
-        for (std::uint32_t c : covering[f]) touching.push_back(c);
-        for (std::size_t g : neighbours[f])
-          for (std::uint32_t c : covering[g]) touching.push_back(c);
+    std::vector<bool> tried(local.size(), false);
+    const auto by_cost = [&](std::size_t a, std::size_t b) { return cheaper(a, b); };
+    std::set<std::size_t, decltype(by_cost)> frontier(by_cost);
+    const auto scan = [&](const std::vector<std::size_t>& faces) {
+      const auto add = [&](std::size_t f) {
+        for (std::uint32_t c : covering[f])
+          if (!used[c] && !tried[c]) {
+            tried[c] = true;
+            frontier.insert(c);
+          }
+      };
+      for (std::size_t f : faces) {
+        if (scanned[f] == seed) continue;
+        scanned[f] = seed;
+        add(f);
+        for (std::size_t g : neighbours[f]) add(g);
       }
-      std::sort(touching.begin(), touching.end());
-      touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
-      touching.erase(std::remove_if(touching.begin(), touching.end(),
-                                    [&](std::size_t c) { return used[c] || rejected[c]; }),
-                     touching.end());
-      std::stable_sort(touching.begin(), touching.end(), cheaper);
-      bool merged_one = false;
-      for (std::size_t c : touching) {
-        Cylinder merged = merged_cylinder(slicer, measure, current, local[c], spacing, normalization_length);
-        if (merged.cylindricity() < current.cylindricity() + local[c].cylindricity()) {
-          thin_sections(merged.sections, spacing);
-          current = std::move(merged);
-          used[c] = true;
-          merged_one = true;
-          break;
-        }
-        rejected[c] = true;
+    };
+    scan(current.faces);
+    for (auto next = frontier.begin(); next != frontier.end();) {
+      const std::size_t c = *next;
+      frontier.erase(next);
+      Cylinder merged = merged_cylinder(slicer, measure, current, local[c], spacing, normalization_length);
+      if (!used[c] && merged.cylindricity() < current.cylindricity() + local[c].cylindricity()) {
+        thin_sections(merged.sections, spacing);
+        std::vector<std::size_t> added;
+        std::set_difference(merged.faces.begin(), merged.faces.end(), current.faces.begin(), current.faces.end(),
+                            std::back_inserter(added));
+        current = std::move(merged);
+        used[c] = true;
+        scan(added);
       }
-      if (!merged_one) break;
+      next = frontier.begin();
     }
     grown.push_back(std::move(current));
   }
