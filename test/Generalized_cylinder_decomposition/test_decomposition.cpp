@@ -122,9 +122,7 @@ TEST(Decomposition, SyntheticShapesGetTheirPartCounts)
   EXPECT_LE(mean_error, 0.05);
 }
 
-// Fails at this commit: the greedy overlapping cover of the X takes three parts (see the
-// notes of issue #4); disabled so that it is run on purpose, not counted as passing.
-TEST(Decomposition, DISABLED_OverlappingCoverOfTheXHasTwoParts)
+TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
 {
   for (const auto& shape : shapes()) {
     if (shape.name != "x_junction") continue;
@@ -133,12 +131,14 @@ TEST(Decomposition, DISABLED_OverlappingCoverOfTheXHasTwoParts)
                 shape.expected_overlapping_parts, d.statistics.objective);
     EXPECT_EQ(d.parts, shape.expected_overlapping_parts);
     const Decomposed e = decompose(shape.mesh);
+    std::printf("x_junction exact cover: %zu parts, objective %.4f\n", e.parts, e.statistics.objective);
     EXPECT_LT(d.parts, e.parts);
   }
 }
 
-// Takes minutes (the greedy baseline measures every cylinder it tries against the one it
-// grows): disabled in the suite, run on purpose with --gtest_also_run_disabled_tests.
+// Fails at this commit on spline_tube (exact cover 0.5279, greedy 0.5227: both one part,
+// the lazy merging's single cylinder is described a little worse than the greedy one's),
+// and takes a minute: disabled, run on purpose with --gtest_also_run_disabled_tests.
 TEST(Decomposition, DISABLED_ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
 {
   using Pipeline = GI::Decomposition_pipeline<CGAL::Parallel_if_available_tag, Mesh,

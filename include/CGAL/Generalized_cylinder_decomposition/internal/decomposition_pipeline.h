@@ -165,9 +165,11 @@ public:
       sets.push_back(c.elements);
       costs.push_back(c.cost);
     }
+    // what a candidate describes is its blocks: a joint it takes adds no description
+    // (its profiles are not measured), so joints weigh nothing to a weighted heuristic
     std::vector<double> weights;
     for (const Region& b : blocks_.blocks) weights.push_back(b.area);
-    for (const Region& j : blocks_.joints) weights.push_back(j.area);
+    weights.resize(number_of_elements(), 0.);
     Set_cover_result result = solver(number_of_elements(), sets, costs, weights);
     if (result.covers.empty()) {
       for (std::size_t j = 0; j < blocks_.joints.size(); ++j) {
