@@ -118,6 +118,9 @@ public:
   {
     non_local_ = merge_cylinders(slicer_, measure_, measured_local_cylinders(), neighbours_, spacing_,
                                   normalization_length_, statistics_.merges_tried);
+    parallel_loop<ConcurrencyTag>(non_local_.size(), [&](std::size_t c) {
+      describe_afresh(slicer_, measure_, non_local_[c], spacing_, normalization_length_);
+    });
     statistics_.non_local_cylinders = non_local_.size();
     statistics_.merging_seconds = clock_.seconds();
   }

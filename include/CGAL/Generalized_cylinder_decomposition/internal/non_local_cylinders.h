@@ -14,6 +14,7 @@
 // the sections of both (see measured_cylinder.h), so a merge cuts new profiles only in
 // the gap between them.
 
+#include <CGAL/Generalized_cylinder_decomposition/internal/axis_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/measured_cylinder.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -173,6 +174,34 @@ std::vector<Cylinder> merge_cylinders(const Slicer& slicer, const Measure& measu
   for (std::size_t c = 0; c < cylinders.size(); ++c)
     if (alive[c]) left.push_back(std::move(cylinders[c]));
   return left;
+}
+
+// `cylinder` described afresh: sections cut orthogonal to the polyline of its axis
+// points, at `spacing`, kept where they lie on its cover, measured; the fresh description
+// replaces the merged one when it is simpler. A merged cylinder keeps the cutting planes
+// of the cylinders it came from, tilted a little against each other; the measure prices
+// that tilt although the shape does not have it.
+template <class Slicer, class Measure, class Cylinder>
+void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cylinder, double spacing,
+                     double normalization_length)
+{
+  using Geom_traits = typename Measure::Geom_traits;
+  std::vector<Vec3> axis;
+  for (const auto& s : cylinder.sections) axis.push_back(section_point(s));
+  std::vector<Dense_section<Geom_traits>> sections;
+  for (const Axis_sample& sample : resample_axis(axis, spacing, 3, 512)) {
+    Dense_section<Geom_traits> section;
+    if (cut_dense_section<Slicer, Geom_traits>(slicer, sample.point, sample.tangent, section))
+      sections.push_back(std::move(section));
+  }
+  sections = sections_on(sections, [&](std::size_t f) {
+    return std::binary_search(cylinder.faces.begin(), cylinder.faces.end(), f);
+  });
+  orient_along_axis(sections);
+  auto evaluation = measure_sections(measure, sections, normalization_length);
+  if (!(evaluation.is_valid && evaluation.cylindricity < cylinder.cylindricity())) return;
+  cylinder.sections = std::move(sections);
+  cylinder.evaluation = std::move(evaluation);
 }
 
 // The faces across each edge of every face, by face index.
