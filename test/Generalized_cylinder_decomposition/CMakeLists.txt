@@ -15,6 +15,7 @@ gcd_add_test(test_synthetic_shapes)
 gcd_add_test(test_local_cylinders)
 gcd_add_test(test_cover_solvers)
 gcd_add_test(test_decomposition)
+gcd_add_test(test_segmentation_metrics)
 if(GCD_SANITIZE)
   # the decomposition runs on three synthetic shapes under the sanitizers, all fifteen otherwise
   target_compile_definitions(test_decomposition PRIVATE GCD_REDUCED_SUITE)
