@@ -15,3 +15,8 @@ gcd_add_benchmark(benchmark_cylindricity)
 gcd_add_benchmark(benchmark_local_cylinders)
 target_compile_definitions(benchmark_local_cylinders PRIVATE
                            GCD_DEFAULT_PSB_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/psb")
+
+# The data-set runner (not a Google Benchmark): every model, every method, in child processes.
+add_executable(psb_benchmark psb_benchmark.cpp)
+target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
+target_compile_options(psb_benchmark PRIVATE -Wno-maybe-uninitialized)

@@ -1,0 +1,307 @@
+// The data-set runner of the Princeton Segmentation Benchmark.
+//
+//   psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]
+//
+// ROOT is laid out as ../shared/data/psb: off/<id>.off and seg/<id>/<id>_<k>.seg. Each
+// model is segmented by each method in a child process (so that its peak memory is its
+// own, and a crash or hang of one model does not stop the run; 900 s each at most):
+// - gcd: CGAL::generalized_cylinder_decomposition() at the paper's defaults;
+// - sdf: CGAL's segmentation_via_sdf_values (shape diameter function), its defaults;
+// - mcf: a skeleton-driven segmentation: CGAL's mean curvature flow skeleton, each face
+//   valued by the mean distance of its vertices to their skeleton points, segmented by
+//   segmentation_from_sdf_values, as CGAL's own example of the skeleton package does.
+// Writes DIR/<method>/<id>.seg (line i: the segment of face i), DIR/per_model.csv with
+// the benchmark's metrics against each model's human segmentations (their mean), time
+// and peak memory, DIR/per_category.csv and DIR/overall.csv (means).
+
+#include "metrics/Segmentation_metrics.h"
+
+#include <CGAL/generalized_cylinder_decomposition.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/extract_mean_curvature_flow_skeleton.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/mesh_segmentation.h>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+namespace SM = Segmentation_metrics;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using face_descriptor = Mesh::Face_index;
+
+namespace {
+
+struct Options
+{
+  fs::path data, out;
+  std::vector<std::size_t> ids;
+  std::vector<std::string> methods{"gcd", "sdf", "mcf"};
+};
+
+std::vector<std::string> split(const std::string& text)
+{
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');)
+    if (!part.empty()) parts.push_back(part);
+  return parts;
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i], value = argv[i + 1];
+    if (key == "--data") o.data = value;
+    else if (key == "--out") o.out = value;
+    else if (key == "--ids") for (const auto& id : split(value)) o.ids.push_back(std::stoul(id));
+    else if (key == "--methods") o.methods = split(value);
+    else throw std::invalid_argument("unknown option " + key);
+  }
+  if (o.data.empty() || o.out.empty())
+    throw std::invalid_argument("usage: psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]");
+  for (const auto& m : o.methods)
+    if (m != "gcd" && m != "sdf" && m != "mcf") throw std::invalid_argument("unknown method " + m);
+  if (o.ids.empty())
+    for (const auto& entry : fs::directory_iterator(o.data / "off"))
+      if (entry.path().extension() == ".off") o.ids.push_back(std::stoul(entry.path().stem().string()));
+  std::sort(o.ids.begin(), o.ids.end());
+  return o;
+}
+
+// The benchmark's categories: twenty consecutive ids each.
+std::string category(std::size_t id)
+{
+  static const char* names[] = {"Human", "Cup",     "Glasses", "Airplane", "Ant",       "Chair", "Octopus",
+                                "Table", "Teddy",   "Hand",    "Plier",    "Fish",      "Bird",  "Spring",
+                                "Armadillo", "Bust", "Mech",   "Bearing",  "Vase",      "Fourleg"};
+  const std::size_t k = (id - 1) / 20;
+  return k < 20 ? names[k] : "Other";
+}
+
+SM::Labels read_labels(const fs::path& path)
+{
+  SM::Labels labels;
+  std::ifstream in(path);
+  for (std::size_t l; in >> l;) labels.push_back(l);
+  return labels;
+}
+
+std::vector<std::size_t> segment(const std::string& method, const Mesh& mesh)
+{
+  // the child process owns its copy of the mesh: adding properties to it is harmless
+  Mesh& m = const_cast<Mesh&>(mesh);
+  auto map = m.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
+  if (method == "gcd") {
+    CGAL::generalized_cylinder_decomposition(mesh, map);
+  } else if (method == "sdf") {
+    CGAL::segmentation_via_sdf_values(mesh, map);
+  } else {
+    using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
+    Skeletonization::Skeleton skeleton;
+    CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
+    auto distance = m.add_property_map<Mesh::Vertex_index, double>("v:skeleton_distance", 0.).first;
+    for (auto v : boost::make_iterator_range(vertices(skeleton)))
+      for (auto mv : skeleton[v].vertices) distance[mv] = std::sqrt(CGAL::squared_distance(mesh.point(mv), skeleton[v].point));
+    auto sdf = m.add_property_map<face_descriptor, double>("f:skeleton_sdf", 0.).first;
+    for (face_descriptor f : faces(mesh)) {
+      double sum = 0.;
+      int count = 0;
+      for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
+        sum += distance[v];
+        ++count;
+      }
+      sdf[f] = sum / count;
+    }
+    CGAL::segmentation_from_sdf_values(mesh, sdf, map);
+  }
+  std::vector<std::size_t> labels;
+  for (face_descriptor f : faces(mesh)) labels.push_back(map[f]);
+  return labels;
+}
+
+struct Run
+{
+  bool ok = false;
+  double seconds = 0.;
+  double peak_mib = 0.;
+};
+
+// Segments in a child process, which writes the labels to `seg` and its seconds to
+// `seg` + ".time"; the parent takes the child's peak resident memory from wait4.
+Run run_in_child(const std::string& method, const Mesh& mesh, const fs::path& seg)
+{
+  const pid_t pid = fork();
+  if (pid == 0) {
+    alarm(900);
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<std::size_t> labels = segment(method, mesh);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::ofstream out(seg);
+    for (std::size_t l : labels) out << l << "\n";
+    out.close();
+    std::ofstream time(seg.string() + ".time");
+    time << seconds << "\n";
+    time.close();
+    // _Exit: the child must not run the parent's destructors; the files are closed
+    std::_Exit(out && time ? 0 : 1);
+  }
+  Run run;
+  int status = 0;
+  struct rusage usage {};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) < 0) return run;
+  run.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  run.peak_mib = double(usage.ru_maxrss) / 1024.;
+  std::ifstream(seg.string() + ".time") >> run.seconds;
+  fs::remove(seg.string() + ".time");
+  return run;
+}
+
+SM::Indexed_mesh indexed(const Mesh& mesh)
+{
+  SM::Indexed_mesh m;
+  for (auto v : vertices(mesh)) {
+    const auto& p = mesh.point(v);
+    m.points.push_back({p.x(), p.y(), p.z()});
+  }
+  for (face_descriptor f : faces(mesh)) {
+    std::array<std::size_t, 3> face{};
+    int k = 0;
+    for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) face[k++] = std::size_t(v);
+    m.faces.push_back(face);
+  }
+  return m;
+}
+
+struct Scores
+{
+  double rand_index_error = 0., hamming = 0., missing = 0., false_alarm = 0., gce = 0., lce = 0., cut = 0.;
+  std::size_t cut_pairs = 0, humans = 0;
+};
+
+Scores score(const SM::Indexed_mesh& mesh, const std::vector<double>& area, const SM::Labels& labels,
+             const std::vector<SM::Labels>& humans)
+{
+  Scores s;
+  for (const SM::Labels& human : humans) {
+    if (human.size() != labels.size()) continue;
+    ++s.humans;
+    s.rand_index_error += SM::rand_index_error(labels, human);
+    const SM::Hamming h = SM::hamming_distance(labels, human, area);
+    s.hamming += h.distance;
+    s.missing += h.missing_rate;
+    s.false_alarm += h.false_alarm_rate;
+    const SM::Consistency c = SM::consistency_errors(labels, human);
+    s.gce += c.global;
+    s.lce += c.local;
+    if (const auto cd = SM::cut_discrepancy(mesh, labels, human)) {
+      s.cut += cd->value;
+      ++s.cut_pairs;
+    }
+  }
+  const double n = double(std::max<std::size_t>(s.humans, 1));
+  for (double* v : {&s.rand_index_error, &s.hamming, &s.missing, &s.false_alarm, &s.gce, &s.lce}) *v /= n;
+  s.cut = s.cut_pairs ? s.cut / double(s.cut_pairs) : std::nan("");
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  Options options;
+  try {
+    options = parse(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  fs::create_directories(options.out);
+  std::ofstream per_model(options.out / "per_model.csv");
+  per_model << "method,id,category,faces,parts,status,seconds,peak_mib,humans,human_parts,rand_index_error,"
+               "hamming,missing_rate,false_alarm_rate,gce,lce,cut_discrepancy\n";
+  struct Sum { double ri = 0, hd = 0, gce = 0, lce = 0, cd = 0, seconds = 0; std::size_t n = 0, cd_n = 0; };
+  std::map<std::pair<std::string, std::string>, Sum> sums;  // (method, category or "all")
+  for (std::size_t id : options.ids) {
+    Mesh mesh;
+    const fs::path off = options.data / "off" / (std::to_string(id) + ".off");
+    if (!CGAL::IO::read_polygon_mesh(off.string(), mesh)) {
+      std::cerr << "cannot read " << off << "\n";
+      continue;
+    }
+    std::vector<SM::Labels> humans;
+    double human_parts = 0.;
+    const fs::path seg_dir = options.data / "seg" / std::to_string(id);
+    if (fs::exists(seg_dir))
+      for (const auto& entry : fs::directory_iterator(seg_dir)) {
+        humans.push_back(read_labels(entry.path()));
+        human_parts += double(std::set<std::size_t>(humans.back().begin(), humans.back().end()).size());
+      }
+    if (!humans.empty()) human_parts /= double(humans.size());
+    const SM::Indexed_mesh indexed_mesh = indexed(mesh);
+    std::vector<double> area;
+    for (face_descriptor f : faces(mesh)) area.push_back(CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, mesh)));
+    for (const std::string& method : options.methods) {
+      fs::create_directories(options.out / method);
+      const fs::path seg = options.out / method / (std::to_string(id) + ".seg");
+      const Run run = run_in_child(method, mesh, seg);
+      const SM::Labels labels = run.ok ? read_labels(seg) : SM::Labels();
+      const bool scored = run.ok && labels.size() == num_faces(mesh);
+      const Scores s = scored ? score(indexed_mesh, area, labels, humans) : Scores();
+      const std::size_t parts = std::set<std::size_t>(labels.begin(), labels.end()).size();
+      char line[512];
+      std::snprintf(line, sizeof line, "%s,%zu,%s,%zu,%zu,%s,%.3f,%.1f,%zu,%.2f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+                    method.c_str(), id, category(id).c_str(), std::size_t(num_faces(mesh)), parts,
+                    scored ? "ok" : "failed", run.seconds, run.peak_mib, s.humans, human_parts, s.rand_index_error,
+                    s.hamming, s.missing, s.false_alarm, s.gce, s.lce, s.cut);
+      per_model << line << std::flush;
+      std::cout << line << std::flush;
+      if (!scored) continue;
+      for (const std::string& group : {category(id), std::string("all")}) {
+        Sum& sum = sums[{method, group}];
+        sum.ri += s.rand_index_error;
+        sum.hd += s.hamming;
+        sum.gce += s.gce;
+        sum.lce += s.lce;
+        sum.seconds += run.seconds;
+        ++sum.n;
+        if (!std::isnan(s.cut)) {
+          sum.cd += s.cut;
+          ++sum.cd_n;
+        }
+      }
+    }
+  }
+  std::ofstream per_category(options.out / "per_category.csv"), overall(options.out / "overall.csv");
+  const char* header = "method,group,models,rand_index_error,hamming,gce,lce,cut_discrepancy,mean_seconds\n";
+  per_category << header;
+  overall << header;
+  for (const auto& [key, sum] : sums) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%s,%s,%zu,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f\n", key.first.c_str(), key.second.c_str(),
+                  sum.n, sum.ri / sum.n, sum.hd / sum.n, sum.gce / sum.n, sum.lce / sum.n,
+                  sum.cd_n ? sum.cd / sum.cd_n : std::nan(""), sum.seconds / sum.n);
+    (key.second == "all" ? overall : per_category) << line;
+  }
+  return 0;
+}
