@@ -7,9 +7,11 @@
 // own, and a crash or hang of one model does not stop the run; 900 s each at most):
 // - gcd: CGAL::generalized_cylinder_decomposition() at the paper's defaults;
 // - sdf: CGAL's segmentation_via_sdf_values (shape diameter function), its defaults;
-// - mcf: a skeleton-driven segmentation: CGAL's mean curvature flow skeleton, each face
-//   valued by the mean distance of its vertices to their skeleton points, segmented by
-//   segmentation_from_sdf_values, as CGAL's own example of the skeleton package does.
+// - mcf: a skeleton-driven segmentation: a segment per branch and per junction of CGAL's
+//   mean curvature flow skeleton (see skeleton_branch_segmentation). On the 38 models of
+//   the first two ids of each category, it scored 1 - Rand index 0.287 where valuing each
+//   face by its distance to the skeleton and clustering that with
+//   segmentation_from_sdf_values, as CGAL's skeleton example does, scored 0.540.
 // Writes DIR/<method>/<id>.seg (line i: the segment of face i), DIR/per_model.csv with
 // the benchmark's metrics against each model's human segmentations (their mean), time
 // and peak memory, DIR/per_category.csv and DIR/overall.csv (means).
@@ -107,33 +109,67 @@ SM::Labels read_labels(const fs::path& path)
   return labels;
 }
 
-std::vector<std::size_t> segment(const std::string& method, const Mesh& mesh)
+// A segment per branch of the mean curvature flow skeleton: the skeleton's vertices of
+// degree three or more are its junctions, each connected set of junctions is one segment
+// and each connected set of the other vertices (a branch) is another; a mesh vertex takes
+// the segment of the skeleton vertex it contracted to, and a face the segment most of its
+// vertices have (the first vertex's on a three-way tie).
+template <class SegmentMap>
+void skeleton_branch_segmentation(const Mesh& mesh, SegmentMap map)
+{
+  using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
+  using Skeleton = Skeletonization::Skeleton;
+  Skeleton skeleton;
+  CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
+  const std::size_t n = num_vertices(skeleton);
+  const auto is_junction = [&](std::size_t v) { return out_degree(v, skeleton) >= 3; };
+  std::vector<std::size_t> segment(n, std::size_t(-1));
+  std::size_t segments = 0;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (segment[seed] != std::size_t(-1)) continue;
+    std::vector<std::size_t> stack{seed};
+    segment[seed] = segments;
+    while (!stack.empty()) {
+      const std::size_t v = stack.back();
+      stack.pop_back();
+      for (auto e : boost::make_iterator_range(out_edges(v, skeleton))) {
+        const std::size_t w = target(e, skeleton);
+        if (segment[w] == std::size_t(-1) && is_junction(w) == is_junction(seed)) {
+          segment[w] = segments;
+          stack.push_back(w);
+        }
+      }
+    }
+    ++segments;
+  }
+  std::vector<std::size_t> vertex_segment(num_vertices(mesh), 0);
+  for (std::size_t v = 0; v < n; ++v)
+    for (auto mv : skeleton[v].vertices) vertex_segment[std::size_t(mv)] = segment[v];
+  for (face_descriptor f : faces(mesh)) {
+    std::vector<std::size_t> s;
+    for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) s.push_back(vertex_segment[std::size_t(v)]);
+    map[f] = (s.size() == 3 && s[1] == s[2]) ? s[1] : s[0];
+  }
+}
+
+// The seconds of the decomposition's stages, in the order of Decomposition_statistics;
+// zero for the peers.
+using Stage_seconds = std::array<double, 6>;
+
+std::vector<std::size_t> segment(const std::string& method, const Mesh& mesh, Stage_seconds& stages)
 {
   // the child process owns its copy of the mesh: adding properties to it is harmless
   Mesh& m = const_cast<Mesh&>(mesh);
   auto map = m.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
   if (method == "gcd") {
-    CGAL::generalized_cylinder_decomposition(mesh, map);
+    CGAL::Generalized_cylinder_decomposition::Decomposition_statistics statistics;
+    CGAL::generalized_cylinder_decomposition(mesh, map, CGAL::parameters::statistics(&statistics));
+    stages = {statistics.sampling_seconds,       statistics.local_cylinder_seconds, statistics.merging_seconds,
+              statistics.building_block_seconds, statistics.candidate_seconds,      statistics.cover_seconds};
   } else if (method == "sdf") {
     CGAL::segmentation_via_sdf_values(mesh, map);
   } else {
-    using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
-    Skeletonization::Skeleton skeleton;
-    CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
-    auto distance = m.add_property_map<Mesh::Vertex_index, double>("v:skeleton_distance", 0.).first;
-    for (auto v : boost::make_iterator_range(vertices(skeleton)))
-      for (auto mv : skeleton[v].vertices) distance[mv] = std::sqrt(CGAL::squared_distance(mesh.point(mv), skeleton[v].point));
-    auto sdf = m.add_property_map<face_descriptor, double>("f:skeleton_sdf", 0.).first;
-    for (face_descriptor f : faces(mesh)) {
-      double sum = 0.;
-      int count = 0;
-      for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) {
-        sum += distance[v];
-        ++count;
-      }
-      sdf[f] = sum / count;
-    }
-    CGAL::segmentation_from_sdf_values(mesh, sdf, map);
+    skeleton_branch_segmentation(mesh, map);
   }
   std::vector<std::size_t> labels;
   for (face_descriptor f : faces(mesh)) labels.push_back(map[f]);
@@ -145,23 +181,27 @@ struct Run
   bool ok = false;
   double seconds = 0.;
   double peak_mib = 0.;
+  Stage_seconds stages{};
 };
 
-// Segments in a child process, which writes the labels to `seg` and its seconds to
-// `seg` + ".time"; the parent takes the child's peak resident memory from wait4.
+// Segments in a child process, which writes the labels to `seg` and its seconds (then
+// those of its stages) to `seg` + ".time"; the parent takes the child's peak resident
+// memory from wait4.
 Run run_in_child(const std::string& method, const Mesh& mesh, const fs::path& seg)
 {
   const pid_t pid = fork();
   if (pid == 0) {
     alarm(900);
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<std::size_t> labels = segment(method, mesh);
+    Stage_seconds stages{};
+    const std::vector<std::size_t> labels = segment(method, mesh, stages);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ofstream out(seg);
     for (std::size_t l : labels) out << l << "\n";
     out.close();
     std::ofstream time(seg.string() + ".time");
     time << seconds << "\n";
+    for (double stage : stages) time << stage << "\n";
     time.close();
     // _Exit: the child must not run the parent's destructors; the files are closed
     std::_Exit(out && time ? 0 : 1);
@@ -172,7 +212,10 @@ Run run_in_child(const std::string& method, const Mesh& mesh, const fs::path& se
   if (pid < 0 || wait4(pid, &status, 0, &usage) < 0) return run;
   run.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   run.peak_mib = double(usage.ru_maxrss) / 1024.;
-  std::ifstream(seg.string() + ".time") >> run.seconds;
+  std::ifstream time(seg.string() + ".time");
+  time >> run.seconds;
+  for (double& stage : run.stages) time >> stage;
+  time.close();
   fs::remove(seg.string() + ".time");
   return run;
 }
@@ -239,7 +282,8 @@ int main(int argc, char** argv)
   fs::create_directories(options.out);
   std::ofstream per_model(options.out / "per_model.csv");
   per_model << "method,id,category,faces,parts,status,seconds,peak_mib,humans,human_parts,rand_index_error,"
-               "hamming,missing_rate,false_alarm_rate,gce,lce,cut_discrepancy\n";
+               "hamming,missing_rate,false_alarm_rate,gce,lce,cut_discrepancy,sampling_seconds,local_cylinder_seconds,"
+               "merging_seconds,building_block_seconds,candidate_seconds,cover_seconds\n";
   struct Sum { double ri = 0, hd = 0, gce = 0, lce = 0, cd = 0, seconds = 0; std::size_t n = 0, cd_n = 0; };
   std::map<std::pair<std::string, std::string>, Sum> sums;  // (method, category or "all")
   for (std::size_t id : options.ids) {
@@ -269,11 +313,13 @@ int main(int argc, char** argv)
       const bool scored = run.ok && labels.size() == num_faces(mesh);
       const Scores s = scored ? score(indexed_mesh, area, labels, humans) : Scores();
       const std::size_t parts = std::set<std::size_t>(labels.begin(), labels.end()).size();
-      char line[512];
-      std::snprintf(line, sizeof line, "%s,%zu,%s,%zu,%zu,%s,%.3f,%.1f,%zu,%.2f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+      char line[640];
+      std::snprintf(line, sizeof line,
+                    "%s,%zu,%s,%zu,%zu,%s,%.3f,%.1f,%zu,%.2f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
                     method.c_str(), id, category(id).c_str(), std::size_t(num_faces(mesh)), parts,
                     scored ? "ok" : "failed", run.seconds, run.peak_mib, s.humans, human_parts, s.rand_index_error,
-                    s.hamming, s.missing, s.false_alarm, s.gce, s.lce, s.cut);
+                    s.hamming, s.missing, s.false_alarm, s.gce, s.lce, s.cut, run.stages[0], run.stages[1],
+                    run.stages[2], run.stages[3], run.stages[4], run.stages[5]);
       per_model << line << std::flush;
       std::cout << line << std::flush;
       if (!scored) continue;
