@@ -16,6 +16,11 @@ gcd_add_benchmark(benchmark_local_cylinders)
 target_compile_definitions(benchmark_local_cylinders PRIVATE
                            GCD_DEFAULT_PSB_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/psb")
 
+gcd_add_benchmark(benchmark_decomposition_stages)
+target_compile_definitions(benchmark_decomposition_stages PRIVATE
+                           GCD_DEFAULT_PSB_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/psb")
+target_compile_options(benchmark_decomposition_stages PRIVATE -Wno-maybe-uninitialized)
+
 # The data-set runner (not a Google Benchmark): every model, every method, in child processes.
 add_executable(psb_benchmark psb_benchmark.cpp)
 target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)

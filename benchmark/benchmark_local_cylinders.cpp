@@ -6,7 +6,8 @@
 //
 // The data root is $GCD_PSB_ROOT, by default ../shared/data/psb beside the repository;
 // the models are $GCD_PSB_IDS (comma-separated), by default 1,101,181,285. The stage runs
-// in parallel when TBB is present (Parallel_if_available_tag); SDF does too.
+// in parallel when TBB is present (Parallel_if_available_tag); CGAL 5.5's SDF segmentation
+// is sequential.
 
 #include <CGAL/Generalized_cylinder_decomposition/Cylindricity_measure.h>
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>

@@ -8,6 +8,13 @@ packages=(
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
 )
+# `--report` adds what the benchmark's report generator plots with (Debian's Python).
+for argument in "$@"; do
+  case "$argument" in
+    --report) packages+=(python3 python3-matplotlib) ;;
+    *) echo "usage: scripts/install_dependencies.sh [--report]" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for package in "${packages[@]}"; do
