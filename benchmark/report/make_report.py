@@ -338,21 +338,60 @@ def render_gallery(run_dir, data_root, ids, methods, rows_by_method, out_dir):
     return images
 
 
+# ---------------------------------------------------------------- humans
+
+
+def rand_index_error(a, b):
+    """1 - Rand index of two labellings of the same faces, as metrics/Segmentation_metrics.h."""
+    n = len(a)
+    pairs = lambda counts: float(np.sum(counts * (counts - 1) / 2))  # noqa: E731
+    joint = np.bincount(a.astype(np.int64) * (int(b.max()) + 1) + b)
+    in_a, in_b = np.bincount(a), np.bincount(b)
+    return (pairs(in_a) + pairs(in_b) - 2 * pairs(joint)) / (n * (n - 1) / 2)
+
+
+def human_consistency(data_root, ids):
+    """Per model, the mean 1 - Rand index of its human segmentations against each other:
+    how far the references themselves are apart (no value with fewer than two)."""
+    result = {}
+    for model in ids:
+        folder = os.path.join(data_root, "seg", str(model))
+        if not os.path.isdir(folder):
+            continue
+        humans = [read_seg(os.path.join(folder, name)) for name in sorted(os.listdir(folder))]
+        values = [rand_index_error(humans[i], humans[j]) for i in range(len(humans))
+                  for j in range(i + 1, len(humans)) if len(humans[i]) == len(humans[j])]
+        if values:
+            result[model] = sum(values) / len(values)
+    return result
+
+
 # ---------------------------------------------------------------- page
 
 
-def targets(methods):
+def targets(methods, humans):
     gcd, sdf = ok_rows(methods.get("gcd", [])), ok_rows(methods.get("sdf", []))
     lines = ["| target | measured | met |", "| --- | --- | --- |"]
     if gcd and sdf:
         g, s = quantile([r["seconds"] for r in gcd], 0.5), quantile([r["seconds"] for r in sdf], 0.5)
         verdict = "yes" if g <= s else f"no: {g - s:.2f} s ({100 * (g - s) / s:.0f}%) slower"
         lines.append(f"| median time per mesh of gcd at most SDF's, same run | gcd {g:.2f} s, SDF {s:.2f} s | {verdict} |")
+        by_faces = sorted(gcd, key=lambda r: (r["faces"], r["id"]))
+        middle = by_faces[(len(by_faces) - 1) // 2]
+        peer = next((r for r in sdf if r["id"] == middle["id"]), None)
+        if peer:
+            g, s = middle["seconds"], peer["seconds"]
+            verdict = "yes" if g <= s else f"no: {g - s:.2f} s ({100 * (g - s) / s:.0f}%) slower"
+            lines.append(f"| and on the model of median face count | model {int(middle['id'])} "
+                         f"({int(middle['faces'])} faces): gcd {g:.2f} s, SDF {s:.2f} s | {verdict} |")
     if gcd:
         ri = mean([r["rand_index_error"] for r in gcd])
         verdict = "yes" if ri <= RAND_INDEX_TARGET else f"no: {ri - RAND_INDEX_TARGET:.4f} above"
         lines.append(f"| 1 - Rand index over the models at most {RAND_INDEX_TARGET} | {ri:.4f} "
                      f"({len(gcd)} models) | {verdict} |")
+        if humans:
+            lines.append(f"| (for reference: the human segmentations against each other) "
+                         f"| {mean(list(humans.values())):.4f} ({len(humans)} models) | |")
         largest = max(gcd, key=lambda r: r["faces"])
         worst = max(gcd, key=lambda r: r["peak_mib"])
         verdict = "yes" if max(largest["peak_mib"], worst["peak_mib"]) < MEMORY_TARGET_MIB else "no"
@@ -396,7 +435,8 @@ def main():
     if args.preamble:
         with open(args.preamble) as f:
             page += [f.read().rstrip(), ""]
-    page += ["## Targets", ""] + targets(methods) + [""]
+    humans = human_consistency(args.data, sorted({int(r["id"]) for r in rows}))
+    page += ["## Targets", ""] + targets(methods, humans) + [""]
     page += ["## Overall", "", "Means over the models (each model: the mean over its human segmentations); "
              "times and peak resident memory per model, each method in its own child process.", ""]
     page += overall_table(methods) + [""]
