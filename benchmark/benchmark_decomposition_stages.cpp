@@ -8,11 +8,12 @@
 // timed alone: the stages before it run with the clock paused, so that each benchmark
 // says what one stage costs on one model, at the paper's defaults.
 
+#include "Psb_models.h"
+
 #include <CGAL/generalized_cylinder_decomposition.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/mesh_segmentation.h>
 
 #include <benchmark/benchmark.h>
@@ -21,11 +22,8 @@
 #include <tbb/global_control.h>
 #endif
 
-#include <cstdlib>
-#include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -39,31 +37,7 @@ using Pipeline = GCD::internal::Decomposition_pipeline<CGAL::Parallel_if_availab
                                                        Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_3>,
                                                        Kernel, Measure>;
 
-std::vector<int> model_ids()
-{
-  const char* ids = std::getenv("GCD_PSB_IDS");
-  std::stringstream in(ids ? ids : "1,101,181,285");
-  std::vector<int> result;
-  for (std::string id; std::getline(in, id, ',');) result.push_back(std::stoi(id));
-  return result;
-}
-
-const Mesh& model(int id)
-{
-  static std::map<int, Mesh> meshes;
-  auto it = meshes.find(id);
-  if (it == meshes.end()) {
-    const char* root = std::getenv("GCD_PSB_ROOT");
-    const std::string path = std::string(root ? root : GCD_DEFAULT_PSB_ROOT) + "/off/" + std::to_string(id) + ".off";
-    Mesh mesh;
-    if (!CGAL::IO::read_polygon_mesh(path, mesh)) {
-      std::cerr << "error: cannot read " << path << " (set GCD_PSB_ROOT)\n";
-      std::exit(1);
-    }
-    it = meshes.emplace(id, std::move(mesh)).first;
-  }
-  return it->second;
-}
+const Mesh& model(int id) { return Psb_models::model<Mesh>(id); }
 
 enum class Stage { sampling, local_cylinders, merging, building_blocks, candidates, cover };
 
@@ -139,7 +113,7 @@ void add(const char* name, Function function, int id)
 
 void register_benchmarks()
 {
-  for (int id : model_ids()) {
+  for (int id : Psb_models::model_ids()) {
     add("stage_sampling", decomposition_stage<Stage::sampling>, id);
     add("stage_local_cylinders", decomposition_stage<Stage::local_cylinders>, id);
     add("stage_merging", decomposition_stage<Stage::merging>, id);

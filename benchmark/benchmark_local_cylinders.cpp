@@ -9,6 +9,8 @@
 // in parallel when TBB is present (Parallel_if_available_tag); CGAL 5.5's SDF segmentation
 // is sequential.
 
+#include "Psb_models.h"
+
 #include <CGAL/Generalized_cylinder_decomposition/Cylindricity_measure.h>
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/local_cylinders.h>
@@ -17,7 +19,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/mesh_segmentation.h>
 
 #include <benchmark/benchmark.h>
@@ -25,10 +26,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <iostream>
 #include <map>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -44,36 +42,7 @@ double now()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::string data_root()
-{
-  const char* root = std::getenv("GCD_PSB_ROOT");
-  return root ? root : GCD_DEFAULT_PSB_ROOT;
-}
-
-std::vector<int> model_ids()
-{
-  const char* ids = std::getenv("GCD_PSB_IDS");
-  std::stringstream in(ids ? ids : "1,101,181,285");
-  std::vector<int> result;
-  for (std::string id; std::getline(in, id, ',');) result.push_back(std::stoi(id));
-  return result;
-}
-
-const Mesh& model(int id)
-{
-  static std::map<int, Mesh> meshes;
-  auto it = meshes.find(id);
-  if (it == meshes.end()) {
-    Mesh mesh;
-    const std::string path = data_root() + "/off/" + std::to_string(id) + ".off";
-    if (!CGAL::IO::read_polygon_mesh(path, mesh)) {
-      std::cerr << "error: cannot read " << path << " (set GCD_PSB_ROOT)\n";
-      std::exit(1);
-    }
-    it = meshes.emplace(id, std::move(mesh)).first;
-  }
-  return it->second;
-}
+const Mesh& model(int id) { return Psb_models::model<Mesh>(id); }
 
 // Seconds per run, by model and method, for the ratio table printed at the end.
 std::map<int, std::map<std::string, double>>& timings()
@@ -131,7 +100,7 @@ void sdf_segmentation(benchmark::State& state)
 
 void register_benchmarks()
 {
-  for (int id : model_ids()) {
+  for (int id : Psb_models::model_ids()) {
     benchmark::RegisterBenchmark("local_cylinder_stage", local_cylinder_stage<CGAL::Parallel_if_available_tag>)
         ->Arg(id)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
     benchmark::RegisterBenchmark("local_cylinder_stage_one_thread", local_cylinder_stage<CGAL::Sequential_tag>)

@@ -189,6 +189,13 @@ def micro_table(paths):
 # ---------------------------------------------------------------- plots
 
 
+def save(fig, ax, path):
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def plot_rand_index_by_category(methods, categories, path):
     fig, ax = plt.subplots(figsize=(13, 4.8))
     width = 0.8 / len(methods)
@@ -203,10 +210,7 @@ def plot_rand_index_by_category(methods, categories, path):
     ax.set_xticklabels(categories + ["all"], rotation=45, ha="right")
     ax.set_ylabel("1 - Rand index (lower is better)")
     ax.set_title("1 - Rand index per category, mean over the models and their human segmentations")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, ax, path)
 
 
 def plot_time_against_faces(methods, path):
@@ -221,10 +225,7 @@ def plot_time_against_faces(methods, path):
     ax.set_ylabel("seconds per mesh")
     ax.set_title("Time per mesh against its face count")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, ax, path)
 
 
 def plot_parts_against_humans(methods, path):
@@ -239,10 +240,7 @@ def plot_parts_against_humans(methods, path):
     ax.set_xlabel("mean part count of the human segmentations")
     ax.set_ylabel("part count found")
     ax.set_title("Part count against the human mean, per model")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, ax, path)
 
 
 # ---------------------------------------------------------------- gallery
