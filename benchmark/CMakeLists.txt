@@ -25,3 +25,8 @@ target_compile_options(benchmark_decomposition_stages PRIVATE -Wno-maybe-uniniti
 add_executable(psb_benchmark psb_benchmark.cpp)
 target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
 target_compile_options(psb_benchmark PRIVATE -Wno-maybe-uninitialized)
+
+# The report generator, on a run made by hand; Debian's Python with python3-matplotlib
+# (scripts/install_dependencies.sh installs it).
+add_test(NAME report_generator
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_make_report.py)

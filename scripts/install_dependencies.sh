@@ -8,7 +8,8 @@ packages=(
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
 )
-# `--report` adds what the benchmark's report generator plots with (Debian's Python).
+# `--report` adds what the benchmark's report generator plots with (Debian's Python); the
+# tests, which run the generator, ask for it too.
 for argument in "$@"; do
   case "$argument" in
     --report) packages+=(python3 python3-matplotlib) ;;

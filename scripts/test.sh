@@ -18,7 +18,7 @@ done
 jobs="$(nproc)"
 # Let ccache share its cache between clones in other folders (CI builds a fresh clone).
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
-bash scripts/install_dependencies.sh
+bash scripts/install_dependencies.sh --report
 
 echo "== stage 1: optimized build and tests"
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DGCD_BUILD_BENCHMARKS=ON
