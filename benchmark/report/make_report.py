@@ -4,7 +4,7 @@ psb_benchmark (and, optionally, the JSON of the Google Benchmark micro-benchmark
 a gallery of decompositions rendered to PNG.
 
     make_report.py --run RUN_DIR --data DATA_ROOT --out REPORT_DIR
-                   [--micro FILE.json ...] [--gallery 1,81,...] [--title TEXT]
+                   [--micro FILE.json ...] [--gallery 1,81,...] [--title TEXT] [--preamble FILE.md]
 
 RUN_DIR is psb_benchmark's --out folder (per_model.csv and <method>/<id>.seg); DATA_ROOT
 the data's root (off/, seg/). Writes REPORT_DIR/README.md and REPORT_DIR/*.png, and copies
@@ -16,7 +16,6 @@ import csv
 import json
 import os
 import shutil
-import statistics
 
 import matplotlib
 
@@ -58,13 +57,7 @@ def by_method(rows):
 
 
 def quantile(values, q):
-    values = sorted(values)
-    if not values:
-        return float("nan")
-    position = q * (len(values) - 1)
-    low = int(np.floor(position))
-    high = min(low + 1, len(values) - 1)
-    return values[low] + (values[high] - values[low]) * (position - low)
+    return float(np.quantile(values, q)) if len(values) else float("nan")
 
 
 def mean(values):
@@ -144,7 +137,7 @@ def stage_table(gcd_rows):
                      f"| {quantile(values, 0.5):.3f} | {max(values):.3f} |")
     lines.append(f"| (whole call, as timed by the runner) | {total:.1f} | 100% "
                  f"| {quantile([r['seconds'] for r in good], 0.5):.3f} | {max(r['seconds'] for r in good):.3f} |")
-    return lines, totals
+    return lines
 
 
 def slowest_table(gcd_rows, methods, count=8):
@@ -284,9 +277,8 @@ def view_frame(points):
     return centred, np.stack([right, up, depth])
 
 
-def draw_segmentation(ax, points, faces, labels, title):
-    centred, frame = view_frame(points)
-    projected = centred @ frame.T
+def draw_segmentation(ax, projected, faces, labels, title):
+    """`projected`: the mesh's points in the view frame (x right, y up, z towards the viewer)."""
     triangles = projected[faces]
     normals = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
     lengths = np.linalg.norm(normals, axis=1)
@@ -304,7 +296,7 @@ def draw_segmentation(ax, points, faces, labels, title):
     ax.set_title(title, fontsize=9)
 
 
-def render_gallery(run_dir, data_root, ids, methods, rows_by_method, out_dir):
+def render_gallery(run_dir, data_root, ids, methods, out_dir):
     images = []
     for model in ids:
         off = os.path.join(data_root, "off", f"{model}.off")
@@ -312,13 +304,16 @@ def render_gallery(run_dir, data_root, ids, methods, rows_by_method, out_dir):
         if not os.path.exists(off):
             continue
         points, faces = read_off(off)
+        centred, frame = view_frame(points)
+        projected = centred @ frame.T
         panels = []
-        for method in methods:
+        for method, rows in methods.items():
             seg = os.path.join(run_dir, method, f"{model}.seg")
             if os.path.exists(seg):
-                row = next((r for r in rows_by_method[method] if int(r["id"]) == model), None)
+                labels = read_seg(seg)
+                row = next((r for r in rows if int(r["id"]) == model), None)
                 note = f", 1-RI {row['rand_index_error']:.3f}" if row else ""
-                panels.append((read_seg(seg), f"{method}: {len(set(read_seg(seg)))} parts{note}"))
+                panels.append((labels, f"{method}: {len(set(labels))} parts{note}"))
         humans = sorted(os.listdir(human_dir)) if os.path.isdir(human_dir) else []
         if humans:
             labels = read_seg(os.path.join(human_dir, humans[0]))
@@ -326,7 +321,7 @@ def render_gallery(run_dir, data_root, ids, methods, rows_by_method, out_dir):
         fig, axes = plt.subplots(1, len(panels), figsize=(3.4 * len(panels), 3.6))
         for ax, (labels, title) in zip(np.atleast_1d(axes), panels):
             if len(labels) == len(faces):
-                draw_segmentation(ax, points, faces, labels, title)
+                draw_segmentation(ax, projected, faces, labels, title)
         fig.suptitle(f"model {model} ({len(faces)} faces)", fontsize=10)
         fig.tight_layout()
         name = f"gallery_{model}.png"
@@ -427,7 +422,7 @@ def main():
     gallery_ids = [int(i) for i in args.gallery.split(",") if i and int(i) in segmented]
     if not gallery_ids:
         gallery_ids = sorted(segmented)[:3]
-    images = render_gallery(args.run, args.data, gallery_ids, list(methods), methods, args.out)
+    images = render_gallery(args.run, args.data, gallery_ids, methods, args.out)
 
     page = [f"# {args.title}", ""]
     if args.preamble:
@@ -439,8 +434,7 @@ def main():
              "times and peak resident memory per model, each method in its own child process.", ""]
     page += overall_table(methods) + [""]
     if "gcd" in methods:
-        stages, _ = stage_table(methods["gcd"])
-        page += ["## Where the decomposition's time goes", ""] + stages + [""]
+        page += ["## Where the decomposition's time goes", ""] + stage_table(methods["gcd"]) + [""]
         page += ["The slowest models of the decomposition, with the peers' times on them:", ""]
         page += slowest_table(methods["gcd"], methods) + [""]
     page += ["## Per category", ""] + category_table(methods, categories) + [""]

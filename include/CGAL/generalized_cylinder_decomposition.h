@@ -159,16 +159,20 @@ std::size_t generalized_cylinder_decomposition(const TriangleMesh& tm, FacePartM
   const Geom_traits gt = choose_parameter<Geom_traits>(get_parameter(np, internal_np::geom_traits));
   const Vertex_point_map vpm =
       choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
-  const Default_measure default_measure(choose_parameter(get_parameter(np, internal_np::gcd_description_length), 0.1),
-                                        choose_parameter(get_parameter(np, internal_np::gcd_profile_weight), 1.),
-                                        choose_parameter(get_parameter(np, internal_np::gcd_tolerance), 0.005));
+  // the defaults of the named parameters are those of the measure and the pipeline
+  const Default_measure defaults;
+  const Default_measure default_measure(
+      choose_parameter(get_parameter(np, internal_np::gcd_description_length), defaults.description_length()),
+      choose_parameter(get_parameter(np, internal_np::gcd_profile_weight), defaults.profile_weight()),
+      choose_parameter(get_parameter(np, internal_np::gcd_tolerance), defaults.tolerance()));
   const Measure measure = choose_parameter(get_parameter(np, internal_np::gcd_cylindricity_measure), default_measure);
 
   GCD::internal::Pipeline_parameters parameters;
-  parameters.number_of_samples = choose_parameter(get_parameter(np, internal_np::number_of_samples), 500);
-  parameters.random_seed = choose_parameter(get_parameter(np, internal_np::random_seed), 1u);
-  parameters.local.cylindricity_threshold =
-      choose_parameter(get_parameter(np, internal_np::gcd_cylindricity_threshold), 0.15);
+  parameters.number_of_samples =
+      choose_parameter(get_parameter(np, internal_np::number_of_samples), parameters.number_of_samples);
+  parameters.random_seed = choose_parameter(get_parameter(np, internal_np::random_seed), parameters.random_seed);
+  parameters.local.cylindricity_threshold = choose_parameter(
+      get_parameter(np, internal_np::gcd_cylindricity_threshold), parameters.local.cylindricity_threshold);
   if (parameters.number_of_samples == 0 || !(parameters.local.cylindricity_threshold > 0.))
     throw GCD::Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range");
   const bool overlapping = choose_parameter(get_parameter(np, internal_np::gcd_overlapping_cover), false);
@@ -180,11 +184,14 @@ std::size_t generalized_cylinder_decomposition(const TriangleMesh& tm, FacePartM
 
   GCD::internal::Stage_clock total;
   Pipeline pipeline(tm, vpm, gt, measure, parameters);
+  const auto publish_statistics = [&] {
+    pipeline.statistics().total_seconds = total.seconds();
+    if (statistics) *statistics = pipeline.statistics();
+  };
   const auto stop_at = [&](double fraction) {
     if (!callback || callback(fraction)) return false;
     pipeline.statistics().cancelled = true;
-    pipeline.statistics().total_seconds = total.seconds();
-    if (statistics) *statistics = pipeline.statistics();
+    publish_statistics();
     return true;
   };
   pipeline.sample();
@@ -210,8 +217,7 @@ std::size_t generalized_cylinder_decomposition(const TriangleMesh& tm, FacePartM
   const auto& face_list = pipeline.face_list();
   for (std::size_t i = 0; i < face_list.size(); ++i) put(face_part_map, face_list[i], face_part[i]);
   for (const auto& gc : parts) *output++ = gc;
-  pipeline.statistics().total_seconds = total.seconds();
-  if (statistics) *statistics = pipeline.statistics();
+  publish_statistics();
   if (callback) callback(1.);
   return parts.size();
 }
