@@ -18,6 +18,7 @@
 #include <tbb/global_control.h>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -331,4 +332,100 @@ TEST(Decomposition, CallbackCanCancel)
   EXPECT_TRUE(statistics.cancelled);
   EXPECT_EQ(seen.size(), 2u);
   for (face_descriptor f : faces(shape.mesh)) EXPECT_EQ(parts[f], 77u);
+}
+
+namespace {
+
+// A grid of unit squares, `columns` wide and `rows` high, face r * columns + c.
+struct Face_grid
+{
+  std::size_t columns, rows;
+  std::vector<std::vector<std::size_t>> neighbours;
+  std::vector<double> area;
+
+  Face_grid(std::size_t c, std::size_t r) : columns(c), rows(r), neighbours(c * r), area(c * r, 1.)
+  {
+    for (std::size_t y = 0; y < rows; ++y)
+      for (std::size_t x = 0; x < columns; ++x) {
+        auto& n = neighbours[y * columns + x];
+        if (x > 0) n.push_back(y * columns + x - 1);
+        if (x + 1 < columns) n.push_back(y * columns + x + 1);
+        if (y > 0) n.push_back((y - 1) * columns + x);
+        if (y + 1 < rows) n.push_back((y + 1) * columns + x);
+      }
+  }
+
+  // the faces of columns [x0, x1] and rows [y0, y1]
+  std::vector<std::size_t> box(std::size_t x0, std::size_t x1, std::size_t y0, std::size_t y1) const
+  {
+    std::vector<std::size_t> faces;
+    for (std::size_t y = y0; y <= y1; ++y)
+      for (std::size_t x = x0; x <= x1; ++x) faces.push_back(y * columns + x);
+    return faces;
+  }
+};
+
+struct Cover_only
+{
+  std::vector<std::size_t> faces;  // sorted
+};
+
+Cover_only cover_of(std::vector<std::vector<std::size_t>> boxes)
+{
+  Cover_only c;
+  for (auto& b : boxes) c.faces.insert(c.faces.end(), b.begin(), b.end());
+  std::sort(c.faces.begin(), c.faces.end());
+  c.faces.erase(std::unique(c.faces.begin(), c.faces.end()), c.faces.end());
+  return c;
+}
+
+std::size_t kept_count(const Face_grid& grid, const std::vector<Cover_only>& cylinders)
+{
+  return GI::drop_contained_or_crossing(cylinders, grid.neighbours, grid.area, GI::Building_block_parameters())
+      .size();
+}
+
+}  // namespace
+
+// A large cylinder (the left half of the grid) and a smaller one overlapping it on 20% to
+// 80% of its own area: kept when the overlap is one piece (a limb that continues the
+// body), dropped when the overlap is two (it runs across the body, in and out again), and
+// dropped when it lies mostly inside.
+TEST(Building_blocks, CylindersCrossingOrInsideALargerOneAreDropped)
+{
+  const Face_grid grid(20, 20);
+  const Cover_only body = cover_of({grid.box(0, 9, 0, 19)});
+  const Cover_only limb = cover_of({grid.box(5, 15, 2, 7)});  // 30 of its 66 faces on the body
+  const Cover_only across = cover_of({grid.box(5, 15, 2, 2), grid.box(5, 15, 7, 7), grid.box(15, 15, 3, 6)});
+  const Cover_only inside = cover_of({grid.box(2, 5, 2, 5), grid.box(10, 10, 2, 2)});
+  EXPECT_EQ(kept_count(grid, {body, limb}), 2u);
+  EXPECT_EQ(kept_count(grid, {body, across}), 1u);
+  EXPECT_EQ(kept_count(grid, {across, body}), 1u);
+  EXPECT_EQ(kept_count(grid, {body, inside}), 1u);
+  // the one dropped is the smaller
+  const auto kept = GI::drop_contained_or_crossing(std::vector<Cover_only>{across, body}, grid.neighbours, grid.area,
+                                                   GI::Building_block_parameters());
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept.front().faces, body.faces);
+}
+
+// Sections for a fresh description are cut from the first axis point to the last, so that
+// it spans what it replaces; the resampling of a part's own axis stays half an interval
+// inside its ends.
+TEST(Axis_sections, ResamplingOnTheEndsKeepsBothEnds)
+{
+  const std::vector<GI::Vec3> axis{{0., 0., 0.}, {1., 0., 0.}, {1., 1., 0.}};
+  const auto between = GI::resample_axis(axis, 0.25, 3, 512, GI::Axis_ends::on_the_ends);
+  ASSERT_EQ(between.size(), 9u);
+  for (std::size_t k = 0; k < between.size(); ++k) {
+    const double s = 0.25 * double(k);  // arc length
+    const GI::Vec3 expected = s <= 1. ? GI::Vec3{s, 0., 0.} : GI::Vec3{1., s - 1., 0.};
+    EXPECT_NEAR(GI::norm(GI::sub(between[k].point, expected)), 0., 1e-12) << k;
+  }
+  EXPECT_NEAR(GI::norm(GI::sub(between.front().tangent, GI::Vec3{1., 0., 0.})), 0., 1e-12);
+  EXPECT_NEAR(GI::norm(GI::sub(between.back().tangent, GI::Vec3{0., 1., 0.})), 0., 1e-12);
+  const auto inside = GI::resample_axis(axis, 0.25, 3, 512);
+  ASSERT_EQ(inside.size(), 8u);
+  EXPECT_NEAR(GI::norm(GI::sub(inside.front().point, GI::Vec3{0.125, 0., 0.})), 0., 1e-12);
+  EXPECT_NEAR(GI::norm(GI::sub(inside.back().point, GI::Vec3{1., 0.875, 0.})), 0., 1e-12);
 }

@@ -27,36 +27,67 @@ struct Axis_sample
   Vec3 tangent;
 };
 
-// `count` points equally spaced by arc length on the polyline, at the middles of equal
-// intervals, with the tangent of the polyline smoothed over the neighbouring samples.
-// The first and last samples stay half an interval inside the ends of the axis: a plane
-// at the very end of a capped part would lie on the cap, and the slightest tilt of the
-// axis would make it cut the cap instead of the rim.
-inline std::vector<Axis_sample> resample_axis(const std::vector<Vec3>& axis, double spacing,
-                                              std::size_t minimum_count, std::size_t maximum_count)
+// The points of the polyline at the arc lengths `targets` (increasing), with the tangent
+// of the polyline smoothed over the neighbouring points.
+inline std::vector<Axis_sample> samples_at_arc_lengths(const std::vector<Vec3>& axis, const std::vector<double>& length,
+                                                       const std::vector<double>& targets)
 {
-  std::vector<double> length(axis.size(), 0.);
-  for (std::size_t i = 1; i < axis.size(); ++i) length[i] = length[i - 1] + norm(sub(axis[i], axis[i - 1]));
-  const double total = length.back();
-  if (axis.size() < 2 || total <= 0.) return {};
-  const std::size_t count = std::clamp<std::size_t>(std::size_t(std::ceil(total / spacing)), minimum_count,
-                                                    maximum_count);
   std::vector<Vec3> points;
   std::size_t i = 1;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double target = total * (double(k) + 0.5) / double(count);
+  for (double target : targets) {
     while (i + 1 < axis.size() && length[i] < target) ++i;
     const double span = length[i] - length[i - 1];
     const double t = span > 0. ? std::clamp((target - length[i - 1]) / span, 0., 1.) : 0.;
     points.push_back(lerp(axis[i - 1], axis[i], t));
   }
   std::vector<Axis_sample> samples;
+  const std::size_t count = points.size();
   for (std::size_t k = 0; k < count; ++k) {
     const Vec3& before = points[k == 0 ? 0 : k - 1];
     const Vec3& after = points[k + 1 == count ? k : k + 1];
     samples.push_back({points[k], normalized(sub(after, before))});
   }
   return samples;
+}
+
+// The arc length of the polyline at each of its points.
+inline std::vector<double> arc_lengths(const std::vector<Vec3>& axis)
+{
+  std::vector<double> length(axis.size(), 0.);
+  for (std::size_t i = 1; i < axis.size(); ++i) length[i] = length[i - 1] + norm(sub(axis[i], axis[i - 1]));
+  return length;
+}
+
+// Where the first and last samples of a resampled axis lie.
+enum class Axis_ends
+{
+  // half an interval inside the ends, at the middles of equal intervals: a plane at the
+  // very end of a capped part would lie on the cap, and the slightest tilt of the axis
+  // would make it cut the cap instead of the rim
+  half_interval_inside,
+  // on the ends: for an axis whose points are already profile centres inside the part,
+  // so that a description cut along it spans the same length
+  on_the_ends
+};
+
+// Points equally spaced by arc length on the polyline, at most `spacing` apart (or fewer
+// than `minimum_count` or more than `maximum_count` would be).
+inline std::vector<Axis_sample> resample_axis(const std::vector<Vec3>& axis, double spacing,
+                                              std::size_t minimum_count, std::size_t maximum_count,
+                                              Axis_ends ends = Axis_ends::half_interval_inside)
+{
+  if (axis.size() < 2) return {};
+  const std::vector<double> length = arc_lengths(axis);
+  const double total = length.back();
+  if (total <= 0.) return {};
+  const bool on_ends = ends == Axis_ends::on_the_ends;
+  const std::size_t intervals = std::size_t(std::ceil(total / spacing));
+  const std::size_t count = std::clamp<std::size_t>(on_ends ? intervals + 1 : intervals,
+                                                    std::max<std::size_t>(minimum_count, on_ends ? 2 : 1), maximum_count);
+  std::vector<double> targets;
+  for (std::size_t k = 0; k < count; ++k)
+    targets.push_back(on_ends ? total * double(k) / double(count - 1) : total * (double(k) + 0.5) / double(count));
+  return samples_at_arc_lengths(axis, length, targets);
 }
 
 // The cross-sections at the samples. A plane whose profile neither encloses its axis

@@ -9,7 +9,11 @@
 // Building blocks and joints (paper section 4, after the merging).
 //
 // - A cylinder whose cover lies mostly inside a larger one would only cut the larger one
-//   into fragments; it is dropped (the threshold is `containment`).
+//   into fragments; it is dropped (the threshold is `containment`). So is a cylinder that
+//   crosses a larger one: their large overlap falls apart into pieces (a cylinder across
+//   a wide body, whose overlap with the body's own cylinder is two stripes on either side);
+//   the stripes would be blocks that no cylinder has two sections on, and the body would
+//   be lost to the joints.
 // - Two cylinders that overlap on a small area (less than `small_overlap` of the smaller)
 //   are both retracted from it; larger overlaps are kept, and the candidates split them.
 // - The faces covered by the same set of cylinders, taken as connected regions, are the
@@ -25,6 +29,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <iterator>
 #include <map>
 #include <vector>
 
@@ -93,12 +99,48 @@ inline double faces_area(const std::vector<std::size_t>& faces, const std::vecto
   return total;
 }
 
-// Drops the cylinders that lie mostly inside a larger one; keeps the order of the others.
-template <class Cylinder>
-std::vector<Cylinder> drop_contained(std::vector<Cylinder> cylinders, const std::vector<double>& area,
-                                     std::size_t face_count, double containment)
+// Whether the faces `shared` (sorted) fall apart into several sizeable connected pieces:
+// the second largest holds at least `share` of their area.
+inline bool falls_apart(const std::vector<std::size_t>& shared, const std::vector<std::vector<std::size_t>>& neighbours,
+                        const std::vector<double>& area, double share)
 {
-  const auto covering = face_incidence(cylinders, face_count);
+  std::vector<int> key(neighbours.size(), -1);
+  for (std::size_t f : shared) key[f] = 0;
+  std::vector<int> region_of;
+  std::vector<Region> pieces = connected_regions(key, neighbours, area, region_of);
+  if (pieces.size() < 2) return false;
+  std::vector<double> areas;
+  double total = 0.;
+  for (const Region& piece : pieces) {
+    areas.push_back(piece.area);
+    total += piece.area;
+  }
+  std::sort(areas.begin(), areas.end(), std::greater<double>());
+  return areas[1] >= share * total;
+}
+
+// Whether `small` crosses `large`: they overlap much, and the overlap falls apart into
+// pieces, as where the axis of one goes across the other's and each would cut the other
+// into stripes, none of which either describes.
+template <class Cylinder>
+bool crosses(const Cylinder& small, const Cylinder& large, const std::vector<std::vector<std::size_t>>& neighbours,
+             const std::vector<double>& area, double small_overlap)
+{
+  std::vector<std::size_t> both;
+  std::set_intersection(small.faces.begin(), small.faces.end(), large.faces.begin(), large.faces.end(),
+                        std::back_inserter(both));
+  return falls_apart(both, neighbours, area, small_overlap);
+}
+
+// Drops the cylinders that lie mostly inside a larger one, and those that cross a larger
+// one; keeps the order of the others.
+template <class Cylinder>
+std::vector<Cylinder> drop_contained_or_crossing(std::vector<Cylinder> cylinders,
+                                                 const std::vector<std::vector<std::size_t>>& neighbours,
+                                                 const std::vector<double>& area,
+                                                 const Building_block_parameters& parameters)
+{
+  const auto covering = face_incidence(cylinders, neighbours.size());
   std::vector<double> own(cylinders.size());
   for (std::size_t c = 0; c < cylinders.size(); ++c) own[c] = faces_area(cylinders[c].faces, area);
   const auto larger = [&](std::size_t a, std::size_t b) { return own[a] > own[b] || (own[a] == own[b] && a < b); };
@@ -108,8 +150,12 @@ std::vector<Cylinder> drop_contained(std::vector<Cylinder> cylinders, const std:
     for (std::size_t f : cylinders[c].faces)
       for (std::uint32_t d : covering[f])
         if (d != c) shared[d] += area[f];
-    for (const auto& [d, a] : shared)
-      if (a >= containment * own[c] && larger(d, c)) dropped[c] = true;
+    for (const auto& [d, a] : shared) {
+      if (dropped[c] || !larger(d, c)) continue;
+      dropped[c] = a >= parameters.containment * own[c] ||
+                   (a >= parameters.small_overlap * own[c] &&
+                    crosses(cylinders[c], cylinders[d], neighbours, area, parameters.small_overlap));
+    }
   }
   std::vector<Cylinder> kept;
   for (std::size_t c = 0; c < cylinders.size(); ++c)

@@ -127,7 +127,7 @@ public:
 
   void build_blocks()
   {
-    non_local_ = drop_contained(std::move(non_local_), area_, face_list_.size(), parameters_.blocks.containment);
+    non_local_ = drop_contained_or_crossing(std::move(non_local_), neighbours_, area_, parameters_.blocks);
     blocks_ = building_blocks(non_local_, neighbours_, area_, parameters_.blocks);
     statistics_.building_blocks = blocks_.blocks.size();
     statistics_.joints = blocks_.joints.size();

@@ -176,20 +176,30 @@ std::vector<Cylinder> merge_cylinders(const Slicer& slicer, const Measure& measu
   return left;
 }
 
+// The distance between the axis points of the first and the last of `sections`.
+template <class GeomTraits>
+double end_to_end(const std::vector<Dense_section<GeomTraits>>& sections)
+{
+  return sections.empty() ? 0. : norm(sub(section_point(sections.back()), section_point(sections.front())));
+}
+
 // `cylinder` described afresh: sections cut orthogonal to the polyline of its axis
-// points, at `spacing`, kept where they lie on its cover, measured; the fresh description
-// replaces the merged one when it is simpler. A merged cylinder keeps the cutting planes
-// of the cylinders it came from, tilted a little against each other; the measure prices
-// that tilt although the shape does not have it.
+// points, from its first to its last, at `spacing`, kept where they lie on its cover,
+// measured; the fresh description replaces the merged one when it is simpler and spans
+// the cylinder as far (90% of its end-to-end length: a description that drops sections
+// describes less of the cylinder, and costs less only for that). A merged cylinder keeps
+// the cutting planes of the cylinders it came from, tilted a little against each other;
+// the measure prices that tilt although the shape does not have it.
 template <class Slicer, class Measure, class Cylinder>
 void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cylinder, double spacing,
                      double normalization_length)
 {
   using Geom_traits = typename Measure::Geom_traits;
+  constexpr double minimum_span = 0.9;
   std::vector<Vec3> axis;
   for (const auto& s : cylinder.sections) axis.push_back(section_point(s));
   std::vector<Dense_section<Geom_traits>> sections;
-  for (const Axis_sample& sample : resample_axis(axis, spacing, 3, 512)) {
+  for (const Axis_sample& sample : resample_axis(axis, spacing, 3, 512, Axis_ends::on_the_ends)) {
     Dense_section<Geom_traits> section;
     if (cut_dense_section<Slicer, Geom_traits>(slicer, sample.point, sample.tangent, section))
       sections.push_back(std::move(section));
@@ -200,6 +210,7 @@ void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cyl
   orient_along_axis(sections);
   auto evaluation = measure_sections(measure, sections, normalization_length);
   if (!(evaluation.is_valid && evaluation.cylindricity < cylinder.cylindricity())) return;
+  if (end_to_end(sections) < minimum_span * end_to_end(cylinder.sections)) return;
   cylinder.sections = std::move(sections);
   cylinder.evaluation = std::move(evaluation);
 }
