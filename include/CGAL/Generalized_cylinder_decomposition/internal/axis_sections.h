@@ -70,8 +70,8 @@ enum class Axis_ends
   on_the_ends
 };
 
-// Points equally spaced by arc length on the polyline, at most `spacing` apart (or fewer
-// than `minimum_count` or more than `maximum_count` would be).
+// Points equally spaced by arc length on the polyline, at most `spacing` apart, at least
+// `minimum_count` and at most `maximum_count` of them.
 inline std::vector<Axis_sample> resample_axis(const std::vector<Vec3>& axis, double spacing,
                                               std::size_t minimum_count, std::size_t maximum_count,
                                               Axis_ends ends = Axis_ends::half_interval_inside)
