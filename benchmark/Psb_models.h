@@ -44,6 +44,14 @@ const Mesh& model(int id)
   return it->second;
 }
 
+// Names a benchmark run after its model (`id`.off) and counts the model's faces.
+template <class BenchmarkState, class Mesh>
+void label_with_model(BenchmarkState& state, int id, const Mesh& mesh)
+{
+  state.counters["faces"] = double(mesh.number_of_faces());
+  state.SetLabel(std::to_string(id) + ".off");
+}
+
 }  // namespace Psb_models
 
 #endif  // GCD_BENCHMARK_PSB_MODELS_H

@@ -70,8 +70,7 @@ void decomposition_stage(benchmark::State& state)
     state.counters["candidates"] = double(s.candidate_cylinders);
     state.ResumeTiming();
   }
-  state.counters["faces"] = double(mesh.number_of_faces());
-  state.SetLabel(std::to_string(state.range(0)) + ".off");
+  Psb_models::label_with_model(state, int(state.range(0)), mesh);
 }
 
 // `threads` 0: as many as TBB gives (all cores); CGAL's SDF segmentation is sequential.
@@ -87,8 +86,7 @@ void whole_decomposition(benchmark::State& state)
     std::map<Mesh::Face_index, std::size_t> parts;
     benchmark::DoNotOptimize(CGAL::generalized_cylinder_decomposition(mesh, boost::make_assoc_property_map(parts)));
   }
-  state.counters["faces"] = double(mesh.number_of_faces());
-  state.SetLabel(std::to_string(state.range(0)) + ".off");
+  Psb_models::label_with_model(state, int(state.range(0)), mesh);
 }
 
 void sdf_segmentation(benchmark::State& state)
@@ -101,8 +99,7 @@ void sdf_segmentation(benchmark::State& state)
     state.ResumeTiming();
     benchmark::DoNotOptimize(CGAL::segmentation_via_sdf_values(copy, segment_map));
   }
-  state.counters["faces"] = double(mesh.number_of_faces());
-  state.SetLabel(std::to_string(state.range(0)) + ".off");
+  Psb_models::label_with_model(state, int(state.range(0)), mesh);
 }
 
 template <class Function>

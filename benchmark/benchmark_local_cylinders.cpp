@@ -54,8 +54,7 @@ std::map<int, std::map<std::string, double>>& timings()
 void record(benchmark::State& state, int id, const std::string& method, double seconds, const Mesh& mesh)
 {
   timings()[id][method] = seconds / double(state.iterations());
-  state.counters["faces"] = double(mesh.number_of_faces());
-  state.SetLabel(std::to_string(id) + ".off");
+  Psb_models::label_with_model(state, id, mesh);
 }
 
 template <class ConcurrencyTag>

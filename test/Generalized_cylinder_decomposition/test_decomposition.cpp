@@ -379,10 +379,9 @@ Cover_only cover_of(std::vector<std::vector<std::size_t>> boxes)
   return c;
 }
 
-std::size_t kept_count(const Face_grid& grid, const std::vector<Cover_only>& cylinders)
+std::vector<Cover_only> kept(const Face_grid& grid, const std::vector<Cover_only>& cylinders)
 {
-  return GI::drop_contained_or_crossing(cylinders, grid.neighbours, grid.area, GI::Building_block_parameters())
-      .size();
+  return GI::drop_contained_or_crossing(cylinders, grid.neighbours, grid.area, GI::Building_block_parameters());
 }
 
 }  // namespace
@@ -398,15 +397,13 @@ TEST(Building_blocks, CylindersCrossingOrInsideALargerOneAreDropped)
   const Cover_only limb = cover_of({grid.box(5, 15, 2, 7)});  // 30 of its 66 faces on the body
   const Cover_only across = cover_of({grid.box(5, 15, 2, 2), grid.box(5, 15, 7, 7), grid.box(15, 15, 3, 6)});
   const Cover_only inside = cover_of({grid.box(2, 5, 2, 5), grid.box(10, 10, 2, 2)});
-  EXPECT_EQ(kept_count(grid, {body, limb}), 2u);
-  EXPECT_EQ(kept_count(grid, {body, across}), 1u);
-  EXPECT_EQ(kept_count(grid, {across, body}), 1u);
-  EXPECT_EQ(kept_count(grid, {body, inside}), 1u);
-  // the one dropped is the smaller
-  const auto kept = GI::drop_contained_or_crossing(std::vector<Cover_only>{across, body}, grid.neighbours, grid.area,
-                                                   GI::Building_block_parameters());
-  ASSERT_EQ(kept.size(), 1u);
-  EXPECT_EQ(kept.front().faces, body.faces);
+  EXPECT_EQ(kept(grid, {body, limb}).size(), 2u);
+  EXPECT_EQ(kept(grid, {body, across}).size(), 1u);
+  EXPECT_EQ(kept(grid, {body, inside}).size(), 1u);
+  // the one dropped is the smaller, whichever comes first
+  const std::vector<Cover_only> left = kept(grid, {across, body});
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(left.front().faces, body.faces);
 }
 
 // Sections for a fresh description are cut from the first axis point to the last, so that
