@@ -137,10 +137,13 @@ TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
   }
 }
 
-// Fails at this commit on spline_tube (exact cover 0.5279, greedy 0.5227: both one part,
-// the lazy merging's single cylinder is described a little worse than the greedy one's),
-// and takes a minute: disabled, run on purpose with --gtest_also_run_disabled_tests.
-TEST(Decomposition, DISABLED_ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
+// The pipeline grows cylinders as this baseline does, and a merged cylinder takes a grown
+// one's description where the two cover the same faces and the grown one is simpler. That
+// bounds nothing by construction: a grown cylinder that covers what no merged one does is
+// not a candidate, and the cover is made of blocks and joints, so the test can fail (it
+// did on spline_tube, 0.5279 against 0.5227, before the merged cylinder took the grown
+// description).
+TEST(Decomposition, ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
 {
   using Pipeline = GI::Decomposition_pipeline<CGAL::Parallel_if_available_tag, Mesh,
                                               Mesh::Property_map<Mesh::Vertex_index, Kernel::Point_3>, Kernel,
@@ -404,6 +407,41 @@ TEST(Building_blocks, CylindersCrossingOrInsideALargerOneAreDropped)
   const std::vector<Cover_only> left = kept(grid, {across, body});
   ASSERT_EQ(left.size(), 1u);
   EXPECT_EQ(left.front().faces, body.faces);
+}
+
+namespace {
+
+struct Priced_cover
+{
+  std::vector<std::size_t> faces;  // sorted
+  double cost = 0.;
+  double cylindricity() const { return cost; }
+};
+
+Priced_cover priced(const Cover_only& cover, double cost) { return Priced_cover{cover.faces, cost}; }
+
+}  // namespace
+
+// A merged cylinder takes the cheaper of the grown cylinders that cover the same faces
+// (each on 90% of the other), and nothing from one that covers less, more, or costs more.
+TEST(Non_local_cylinders, TheCheaperOfTwoCylindersOfTheSameCoverIsKept)
+{
+  const Face_grid grid(20, 20);
+  const Cover_only tube = cover_of({grid.box(0, 19, 5, 9)});              // 100 faces
+  const Cover_only nearly = cover_of({grid.box(1, 19, 5, 9)});            // 95 of them
+  const Cover_only part = cover_of({grid.box(0, 14, 5, 9)});              // 75 of them
+  const Cover_only beyond = cover_of({grid.box(0, 19, 5, 9), grid.box(0, 19, 10, 11)});  // and 40 more
+  std::vector<Priced_cover> merged{priced(tube, 0.5)};
+  GI::take_cheaper_of_same_cover(merged, {priced(part, 0.1), priced(beyond, 0.2), priced(nearly, 0.6)}, grid.area,
+                                 0.9);
+  EXPECT_EQ(merged.front().faces, tube.faces);
+  EXPECT_EQ(merged.front().cost, 0.5);
+  GI::take_cheaper_of_same_cover(merged, {priced(nearly, 0.45), priced(tube, 0.4), priced(part, 0.1)}, grid.area, 0.9);
+  EXPECT_EQ(merged.front().faces, tube.faces);
+  EXPECT_EQ(merged.front().cost, 0.4);
+  GI::take_cheaper_of_same_cover(merged, {priced(nearly, 0.3)}, grid.area, 0.9);
+  EXPECT_EQ(merged.front().faces, nearly.faces);
+  EXPECT_EQ(merged.front().cost, 0.3);
 }
 
 // Sections for a fresh description are cut from the first axis point to the last, so that

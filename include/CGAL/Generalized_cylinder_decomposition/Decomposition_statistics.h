@@ -23,7 +23,7 @@ struct Decomposition_statistics
   /// @{
   std::size_t samples = 0;              ///< |Omega|, the surface samples
   std::size_t local_cylinders = 0;      ///< #lc, local GCs below the cylindricity threshold
-  std::size_t merges_tried = 0;         ///< pairs of cylinders measured as merged
+  std::size_t merges_tried = 0;         ///< pairs of cylinders measured as merged, in both merge orders
   std::size_t non_local_cylinders = 0;  ///< #nc, cylinders left after merging
   std::size_t building_blocks = 0;      ///< blocks of faces covered by the same cylinders
   std::size_t joints = 0;               ///< regions no cylinder covers, between cylinders

@@ -92,13 +92,6 @@ inline std::vector<Region> connected_regions(const std::vector<int>& key,
   return regions;
 }
 
-inline double faces_area(const std::vector<std::size_t>& faces, const std::vector<double>& area)
-{
-  double total = 0.;
-  for (std::size_t f : faces) total += area[f];
-  return total;
-}
-
 // Whether the faces `shared` (sorted) fall apart into several sizeable connected pieces:
 // the second largest holds at least `share` of their area.
 inline bool falls_apart(const std::vector<std::size_t>& shared, const std::vector<std::vector<std::size_t>>& neighbours,

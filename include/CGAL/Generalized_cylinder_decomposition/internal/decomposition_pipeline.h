@@ -17,6 +17,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/Set_cover_result.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/building_blocks.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/candidates.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/greedy_merging.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/local_cylinders.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/non_local_cylinders.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/surface_samples.h>
@@ -39,6 +40,9 @@ struct Pipeline_parameters
   /// the distance between the dense sections of merged cylinders, in normalized units:
   /// twice the measure's own spacing, as merging measures every merged cylinder
   double section_spacing = 0.02;
+  /// two merged cylinders cover the same faces when each overlaps the other on this
+  /// share of its area (see take_cheaper_of_same_cover)
+  double same_cover = 0.9;
   Local_cylinder_parameters local;
   Building_block_parameters blocks;
   Candidate_parameters candidates;
@@ -114,10 +118,23 @@ public:
     return cylinders;
   }
 
+  // The lazy merging, and the greedy growth as a second merge order whose cylinders
+  // replace the lazy ones they cover alike when they are simpler; the two run side by side.
   void merge()
   {
-    non_local_ = merge_cylinders(slicer_, measure_, measured_local_cylinders(), neighbours_, spacing_,
-                                  normalization_length_, statistics_.merges_tried);
+    const std::vector<Cylinder> local = measured_local_cylinders();
+    std::vector<Cylinder> grown;
+    std::size_t merges_measured[2] = {0, 0};
+    parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
+      if (order == 0)
+        non_local_ = merge_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+                                     merges_measured[0]);
+      else
+        grown = grow_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+                               merges_measured[1]);
+    });
+    statistics_.merges_tried = merges_measured[0] + merges_measured[1];
+    take_cheaper_of_same_cover(non_local_, grown, area_, parameters_.same_cover);
     parallel_loop<ConcurrencyTag>(non_local_.size(), [&](std::size_t c) {
       describe_afresh(slicer_, measure_, non_local_[c], spacing_, normalization_length_);
     });

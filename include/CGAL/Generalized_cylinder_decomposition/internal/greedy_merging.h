@@ -9,9 +9,13 @@
 // The baseline of the paper's Figures 7 and 19: purely local growing. The local cylinder
 // of lowest cylindricity not used yet is the seed; it takes, one at a time, the cheapest
 // unused local cylinder it overlaps or touches that passes criterion (5), each tried once
-// per seed, until none does; then the next seed. Each face goes to the first grown cylinder that covers it.
-// Its objective, the sum of the cylindricities of the grown cylinders that got faces, is
-// what the exact cover is compared with on the same local cylinders.
+// per seed, until none does; then the next seed. Each face goes to the first grown cylinder
+// that covers it. Its objective, the sum of the cylindricities of the grown cylinders that
+// got faces, is what the exact cover is compared with on the same local cylinders.
+//
+// The grown cylinders are also a second merge order for the over-complete cover: where
+// one covers what a lazily merged cylinder covers, the cheaper description of the two is
+// kept (see take_cheaper_of_same_cover in non_local_cylinders.h).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/non_local_cylinders.h>
 
@@ -34,10 +38,11 @@ struct Greedy_decomposition
   double objective = 0.;
 };
 
+// The grown cylinders, in the order of their seeds; counts the merges measured.
 template <class Slicer, class Measure, class Cylinder>
-Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure, const std::vector<Cylinder>& local,
-                                    const std::vector<std::vector<std::size_t>>& neighbours, double spacing,
-                                    double normalization_length)
+std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<Cylinder>& local,
+                                     const std::vector<std::vector<std::size_t>>& neighbours, double spacing,
+                                     double normalization_length, std::size_t& measured)
 {
   const auto covering = face_incidence(local, neighbours.size());
   std::vector<std::size_t> order(local.size());
@@ -79,6 +84,7 @@ Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure
       const std::size_t c = *next;
       frontier.erase(next);
       Cylinder merged = merged_cylinder(slicer, measure, current, local[c], spacing, normalization_length);
+      ++measured;
       if (!used[c] && merged.cylindricity() < current.cylindricity() + local[c].cylindricity()) {
         thin_sections(merged.sections, spacing);
         std::vector<std::size_t> added;
@@ -92,9 +98,15 @@ Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure
     }
     grown.push_back(std::move(current));
   }
+  return grown;
+}
 
+// The decomposition of the grown cylinders: each face to the first that covers it.
+template <class Cylinder>
+Greedy_decomposition greedy_decomposition(const std::vector<Cylinder>& grown, std::size_t face_count)
+{
   Greedy_decomposition result;
-  result.face_part.assign(neighbours.size(), std::size_t(-1));
+  result.face_part.assign(face_count, std::size_t(-1));
   std::vector<std::size_t> part_of_grown(grown.size(), std::size_t(-1));
   for (std::size_t g = 0; g < grown.size(); ++g)
     for (std::size_t f : grown[g].faces) {
@@ -107,6 +119,16 @@ Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure
       result.face_part[f] = part_of_grown[g];
     }
   return result;
+}
+
+template <class Slicer, class Measure, class Cylinder>
+Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure, const std::vector<Cylinder>& local,
+                                    const std::vector<std::vector<std::size_t>>& neighbours, double spacing,
+                                    double normalization_length)
+{
+  std::size_t measured = 0;
+  return greedy_decomposition(grow_cylinders(slicer, measure, local, neighbours, spacing, normalization_length, measured),
+                              neighbours.size());
 }
 
 }  // namespace internal

@@ -85,6 +85,13 @@ std::vector<std::vector<std::uint32_t>> face_incidence(const std::vector<Cylinde
   return covering;
 }
 
+inline double faces_area(const std::vector<std::size_t>& faces, const std::vector<double>& area)
+{
+  double total = 0.;
+  for (std::size_t f : faces) total += area[f];
+  return total;
+}
+
 inline std::vector<std::size_t> sorted_union(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)
 {
   std::vector<std::size_t> result;

@@ -176,6 +176,39 @@ std::vector<Cylinder> merge_cylinders(const Slicer& slicer, const Measure& measu
   return left;
 }
 
+// Each of `cylinders` replaced by the cheapest of `alternatives` that covers the same
+// faces (each of the two overlaps the other on at least `same_cover` of its own area) and
+// costs less. Two merge orders of the same local cylinders give the same cylinder
+// described through different sections, and the measure tells the two descriptions
+// apart by a few percent: the cover keeps the simpler.
+template <class Cylinder>
+void take_cheaper_of_same_cover(std::vector<Cylinder>& cylinders, const std::vector<Cylinder>& alternatives,
+                                const std::vector<double>& area, double same_cover)
+{
+  const auto covering = face_incidence(alternatives, area.size());
+  std::vector<double> alternative_area(alternatives.size());
+  for (std::size_t a = 0; a < alternatives.size(); ++a) alternative_area[a] = faces_area(alternatives[a].faces, area);
+  std::vector<double> shared(alternatives.size(), 0.);
+  for (Cylinder& cylinder : cylinders) {
+    std::vector<std::uint32_t> touched;
+    for (std::size_t f : cylinder.faces)
+      for (std::uint32_t a : covering[f]) {
+        if (shared[a] == 0.) touched.push_back(a);
+        shared[a] += area[f] > 0. ? area[f] : std::numeric_limits<double>::min();
+      }
+    std::sort(touched.begin(), touched.end());
+    const double own = faces_area(cylinder.faces, area);
+    const Cylinder* cheapest = nullptr;
+    for (std::uint32_t a : touched) {
+      const bool same = shared[a] >= same_cover * own && shared[a] >= same_cover * alternative_area[a];
+      const double best = cheapest ? cheapest->cylindricity() : cylinder.cylindricity();
+      if (same && alternatives[a].cylindricity() < best) cheapest = &alternatives[a];
+      shared[a] = 0.;
+    }
+    if (cheapest) cylinder = *cheapest;
+  }
+}
+
 // The distance between the axis points of the first and the last of `sections`.
 template <class GeomTraits>
 double end_to_end(const std::vector<Dense_section<GeomTraits>>& sections)
