@@ -3,8 +3,9 @@
 //   psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]
 //
 // ROOT is laid out as ../shared/data/psb: off/<id>.off and seg/<id>/<id>_<k>.seg. Each
-// model is segmented by each method in a child process (so that its peak memory is its
-// own, and a crash or hang of one model does not stop the run; 900 s each at most):
+// model is segmented by each method in a fresh process (so that its peak memory is its
+// own, its result does not depend on what ran before it, and a crash or hang of one
+// model does not stop the run; 900 s each at most):
 // - gcd: CGAL::generalized_cylinder_decomposition() at the paper's defaults;
 // - sdf: CGAL's segmentation_via_sdf_values (shape diameter function), its defaults;
 // - mcf: a skeleton-driven segmentation: a segment per branch and per junction of CGAL's
@@ -156,11 +157,9 @@ void skeleton_branch_segmentation(const Mesh& mesh, SegmentMap map)
 // zero for the peers.
 using Stage_seconds = std::array<double, 6>;
 
-std::vector<std::size_t> segment(const std::string& method, const Mesh& mesh, Stage_seconds& stages)
+std::vector<std::size_t> segment(const std::string& method, Mesh& mesh, Stage_seconds& stages)
 {
-  // the child process owns its copy of the mesh: adding properties to it is harmless
-  Mesh& m = const_cast<Mesh&>(mesh);
-  auto map = m.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
+  auto map = mesh.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
   if (method == "gcd") {
     CGAL::Generalized_cylinder_decomposition::Decomposition_statistics statistics;
     CGAL::generalized_cylinder_decomposition(mesh, map, CGAL::parameters::statistics(&statistics));
@@ -184,27 +183,39 @@ struct Run
   Stage_seconds stages{};
 };
 
-// Segments in a child process, which writes the labels to `seg` and its seconds (then
-// those of its stages) to `seg` + ".time"; the parent takes the child's peak resident
-// memory from wait4.
-Run run_in_child(const std::string& method, const Mesh& mesh, const fs::path& seg)
+// What a child process runs (`psb_benchmark --segment METHOD OFF SEG`): reads the mesh,
+// segments it, writes the labels to SEG and its seconds (then those of its stages) to
+// SEG + ".time".
+int segment_in_this_process(const std::string& method, const fs::path& off, const fs::path& seg)
+{
+  Mesh mesh;
+  if (!CGAL::IO::read_polygon_mesh(off.string(), mesh)) return 1;
+  const auto start = std::chrono::steady_clock::now();
+  Stage_seconds stages{};
+  const std::vector<std::size_t> labels = segment(method, mesh, stages);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ofstream out(seg);
+  for (std::size_t l : labels) out << l << "\n";
+  out.close();
+  std::ofstream time(seg.string() + ".time");
+  time << seconds << "\n";
+  for (double stage : stages) time << stage << "\n";
+  time.close();
+  return out && time ? 0 : 1;
+}
+
+// Segments in a fresh process (this program again, in its `--segment` mode), so that no
+// method inherits the runner's heap: CGAL's mean curvature flow skeleton gave different
+// skeletons of one model after different models had been read and scored in the parent
+// of a forked child. The parent takes the child's peak resident memory from wait4.
+Run run_in_child(const std::string& method, const fs::path& off, const fs::path& seg)
 {
   const pid_t pid = fork();
   if (pid == 0) {
-    alarm(900);
-    const auto start = std::chrono::steady_clock::now();
-    Stage_seconds stages{};
-    const std::vector<std::size_t> labels = segment(method, mesh, stages);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::ofstream out(seg);
-    for (std::size_t l : labels) out << l << "\n";
-    out.close();
-    std::ofstream time(seg.string() + ".time");
-    time << seconds << "\n";
-    for (double stage : stages) time << stage << "\n";
-    time.close();
-    // _Exit: the child must not run the parent's destructors; the files are closed
-    std::_Exit(out && time ? 0 : 1);
+    alarm(900);  // kept across exec
+    execl("/proc/self/exe", "psb_benchmark", "--segment", method.c_str(), off.c_str(), seg.c_str(),
+          static_cast<char*>(nullptr));
+    std::_Exit(127);
   }
   Run run;
   int status = 0;
@@ -272,6 +283,7 @@ Scores score(const SM::Indexed_mesh& mesh, const std::vector<double>& area, cons
 
 int main(int argc, char** argv)
 {
+  if (argc == 5 && std::string(argv[1]) == "--segment") return segment_in_this_process(argv[2], argv[3], argv[4]);
   Options options;
   try {
     options = parse(argc, argv);
@@ -308,7 +320,7 @@ int main(int argc, char** argv)
     for (const std::string& method : options.methods) {
       fs::create_directories(options.out / method);
       const fs::path seg = options.out / method / (std::to_string(id) + ".seg");
-      const Run run = run_in_child(method, mesh, seg);
+      const Run run = run_in_child(method, off, seg);
       const SM::Labels labels = run.ok ? read_labels(seg) : SM::Labels();
       const bool scored = run.ok && labels.size() == num_faces(mesh);
       const Scores s = scored ? score(indexed_mesh, area, labels, humans) : Scores();
