@@ -185,11 +185,16 @@ struct Run
 
 // What a child process runs (`psb_benchmark --segment METHOD OFF SEG`): reads the mesh,
 // segments it, writes the labels to SEG and its seconds (then those of its stages) to
-// SEG + ".time".
-int segment_in_this_process(const std::string& method, const fs::path& off, const fs::path& seg)
+// SEG + ".time". Nothing the heap holds before the segmentation depends on the paths
+// (they stay in argv, and the OFF reader is given a stream): CGAL's mean curvature flow
+// skeleton gives other skeletons of a model when only the allocations before it differ
+// (model 1's labels changed with the length of the output folder's name).
+int segment_in_this_process(const char* method, const char* off, const char* seg)
 {
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(off.string(), mesh)) return 1;
+  std::ifstream in(off);
+  if (!CGAL::IO::read_OFF(in, mesh)) return 1;
+  in.close();
   const auto start = std::chrono::steady_clock::now();
   Stage_seconds stages{};
   const std::vector<std::size_t> labels = segment(method, mesh, stages);
@@ -197,7 +202,7 @@ int segment_in_this_process(const std::string& method, const fs::path& off, cons
   std::ofstream out(seg);
   for (std::size_t l : labels) out << l << "\n";
   out.close();
-  std::ofstream time(seg.string() + ".time");
+  std::ofstream time(std::string(seg) + ".time");
   time << seconds << "\n";
   for (double stage : stages) time << stage << "\n";
   time.close();
@@ -205,9 +210,9 @@ int segment_in_this_process(const std::string& method, const fs::path& off, cons
 }
 
 // Segments in a fresh process (this program again, in its `--segment` mode), so that no
-// method inherits the runner's heap: CGAL's mean curvature flow skeleton gave different
-// skeletons of one model after different models had been read and scored in the parent
-// of a forked child. The parent takes the child's peak resident memory from wait4.
+// method inherits the runner's heap (in a forked child, the MCF peer's labels of a model
+// changed with the models read and scored before it). The parent takes the child's peak
+// resident memory from wait4.
 Run run_in_child(const std::string& method, const fs::path& off, const fs::path& seg)
 {
   const pid_t pid = fork();
