@@ -139,12 +139,8 @@ std::vector<Cylinder> drop_contained_or_crossing(std::vector<Cylinder> cylinders
   const auto larger = [&](std::size_t a, std::size_t b) { return own[a] > own[b] || (own[a] == own[b] && a < b); };
   std::vector<bool> dropped(cylinders.size(), false);
   for (std::size_t c = 0; c < cylinders.size(); ++c) {
-    std::map<std::uint32_t, double> shared;
-    for (std::size_t f : cylinders[c].faces)
-      for (std::uint32_t d : covering[f])
-        if (d != c) shared[d] += area[f];
-    for (const auto& [d, a] : shared) {
-      if (dropped[c] || !larger(d, c)) continue;
+    for (const auto& [d, a] : shared_areas(cylinders[c].faces, covering, area)) {
+      if (d == c || dropped[c] || !larger(d, c)) continue;
       dropped[c] = a >= parameters.containment * own[c] ||
                    (a >= parameters.small_overlap * own[c] &&
                     crosses(cylinders[c], cylinders[d], neighbours, area, parameters.small_overlap));

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -90,6 +91,18 @@ inline double faces_area(const std::vector<std::size_t>& faces, const std::vecto
   double total = 0.;
   for (std::size_t f : faces) total += area[f];
   return total;
+}
+
+// The area that `faces` share with each cylinder of `covering` (see face_incidence), by
+// cylinder index.
+inline std::map<std::uint32_t, double> shared_areas(const std::vector<std::size_t>& faces,
+                                                    const std::vector<std::vector<std::uint32_t>>& covering,
+                                                    const std::vector<double>& area)
+{
+  std::map<std::uint32_t, double> shared;
+  for (std::size_t f : faces)
+    for (std::uint32_t c : covering[f]) shared[c] += area[f];
+  return shared;
 }
 
 inline std::vector<std::size_t> sorted_union(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)

@@ -188,22 +188,13 @@ void take_cheaper_of_same_cover(std::vector<Cylinder>& cylinders, const std::vec
   const auto covering = face_incidence(alternatives, area.size());
   std::vector<double> alternative_area(alternatives.size());
   for (std::size_t a = 0; a < alternatives.size(); ++a) alternative_area[a] = faces_area(alternatives[a].faces, area);
-  std::vector<double> shared(alternatives.size(), 0.);
   for (Cylinder& cylinder : cylinders) {
-    std::vector<std::uint32_t> touched;
-    for (std::size_t f : cylinder.faces)
-      for (std::uint32_t a : covering[f]) {
-        if (shared[a] == 0.) touched.push_back(a);
-        shared[a] += area[f] > 0. ? area[f] : std::numeric_limits<double>::min();
-      }
-    std::sort(touched.begin(), touched.end());
     const double own = faces_area(cylinder.faces, area);
     const Cylinder* cheapest = nullptr;
-    for (std::uint32_t a : touched) {
-      const bool same = shared[a] >= same_cover * own && shared[a] >= same_cover * alternative_area[a];
+    for (const auto& [a, shared] : shared_areas(cylinder.faces, covering, area)) {
+      const bool same = shared >= same_cover * own && shared >= same_cover * alternative_area[a];
       const double best = cheapest ? cheapest->cylindricity() : cylinder.cylindricity();
       if (same && alternatives[a].cylindricity() < best) cheapest = &alternatives[a];
-      shared[a] = 0.;
     }
     if (cheapest) cylinder = *cheapest;
   }
