@@ -9,6 +9,7 @@ option(GCD_BUILD_TESTS      "Build the GoogleTest suites"                 ON)
 option(GCD_BUILD_BENCHMARKS "Build the Google Benchmark programs"         ON)
 option(GCD_SANITIZE         "Build with AddressSanitizer + UBSan"         OFF)
 option(GCD_USE_CCACHE       "Use ccache when it is installed"             ON)
+option(GCD_BUILD_FUZZER     "Build the libFuzzer harness (clang only)"    OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,7 +48,10 @@ include(CGAL_TBB_support)
 # Compiler flags shared by every target of the project
 # ---------------------------------------------------------------------------
 add_library(gcd_warnings INTERFACE)
-target_compile_options(gcd_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local)
+target_compile_options(gcd_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(gcd_warnings INTERFACE -Wshadow=local)
+endif()
 
 if(GCD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -86,6 +90,10 @@ endif()
 
 if(GCD_BUILD_TESTS)
   add_subdirectory(test/Generalized_cylinder_decomposition)
+endif()
+
+if(GCD_BUILD_FUZZER)
+  add_subdirectory(test/fuzz)
 endif()
 
 if(GCD_BUILD_BENCHMARKS)

@@ -30,3 +30,11 @@ target_compile_options(psb_benchmark PRIVATE -Wno-maybe-uninitialized)
 # (scripts/install_dependencies.sh installs it).
 add_test(NAME report_generator
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_make_report.py)
+
+# How soon a run stops when its callback returns false, stage by stage, on one mesh.
+add_executable(cancel_latency cancel_latency.cpp)
+target_link_libraries(cancel_latency PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
+
+# The labels of meshes on a given number of threads (scripts/check_determinism.sh).
+add_executable(determinism_check determinism_check.cpp)
+target_link_libraries(determinism_check PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)

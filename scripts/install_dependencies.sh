@@ -10,11 +10,13 @@ packages=(
   doxygen
 )
 # `--report` adds what the benchmark's report generator plots with (Debian's Python); the
-# tests, which run the generator, ask for it too.
+# tests, which run the generator, ask for it too. `--fuzzer` adds clang and its libFuzzer
+# runtime (scripts/fuzz.sh).
 for argument in "$@"; do
   case "$argument" in
     --report) packages+=(python3 python3-matplotlib) ;;
-    *) echo "usage: scripts/install_dependencies.sh [--report]" >&2; exit 2 ;;
+    --fuzzer) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "usage: scripts/install_dependencies.sh [--report] [--fuzzer]" >&2; exit 2 ;;
   esac
 done
 

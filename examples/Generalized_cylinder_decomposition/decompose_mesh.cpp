@@ -2,13 +2,20 @@
 //
 //   decompose_mesh [INPUT] [OUTPUT_PREFIX]
 //
-// INPUT is an OFF, OBJ or PLY triangle mesh (default: the bundled data/t_junction.off).
-// Writes OUTPUT_PREFIX.ply (default prefix: "decomposition"), the mesh with each face
-// coloured by its part, and OUTPUT_PREFIX.seg, the part of each face on its own line, in
-// the input's face order (the Princeton Segmentation Benchmark's format); prints the
-// statistics of the run and each part's cylindricity.
+// INPUT is an OFF, OBJ, PLY or STL polygon mesh or polygon soup (default: the bundled
+// data/t_junction.off), brought to a triangle mesh by CGAL's repairs (see
+// read_and_repair_mesh(); each repair done is printed). Writes OUTPUT_PREFIX.ply (default
+// prefix: "decomposition"), the mesh with each face coloured by its part, and
+// OUTPUT_PREFIX.seg, the part of each face on its own line (the Princeton Segmentation
+// Benchmark's format) in the written mesh's face order, which is the input's when no
+// repair changed the faces; prints the statistics of the run and each part's cylindricity.
+//
+// Exit code: 0 when the mesh is decomposed; 1 when the file cannot be read or nothing is
+// left after repair; 2 when the decomposition refuses the mesh; 3 when the output cannot
+// be written.
 
 #include <CGAL/generalized_cylinder_decomposition.h>
+#include <CGAL/Generalized_cylinder_decomposition/IO/read_and_repair_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/Color.h>
@@ -49,10 +56,12 @@ int main(int argc, char** argv)
   const std::string input = argc > 1 ? argv[1] : std::string(GCD_DATA_DIR) + "/t_junction.off";
   const std::string prefix = argc > 2 ? argv[2] : "decomposition";
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(input, mesh) || faces(mesh).empty()) {
-    std::cerr << "cannot read a mesh from " << input << "\n";
+  GCD::Mesh_repair_report repairs;
+  if (!GCD::read_and_repair_mesh(input, mesh, repairs)) {
+    std::cerr << input << ": " << repairs.error << "\n";
     return 1;
   }
+  for (const std::string& change : repairs.changes()) std::printf("repaired: %s\n", change.c_str());
   auto part = mesh.add_property_map<face_descriptor, std::size_t>("f:part", 0).first;
   std::vector<GCD::Generalized_cylinder<Mesh, Kernel>> cylinders;
   GCD::Decomposition_statistics statistics;
@@ -63,17 +72,21 @@ int main(int argc, char** argv)
         CGAL::parameters::generalized_cylinders(std::back_inserter(cylinders)).statistics(&statistics));
   } catch (const GCD::Invalid_input& error) {
     std::cerr << input << ": " << error.what() << "\n";
-    return 1;
+    return 2;
   }
 
   auto color = mesh.add_property_map<face_descriptor, CGAL::IO::Color>("f:color").first;
   for (face_descriptor f : faces(mesh)) color[f] = part_color(part[f]);
   if (!CGAL::IO::write_polygon_mesh(prefix + ".ply", mesh, CGAL::parameters::stream_precision(17))) {
     std::cerr << "cannot write " << prefix << ".ply\n";
-    return 1;
+    return 3;
   }
   std::ofstream seg(prefix + ".seg");
   for (face_descriptor f : faces(mesh)) seg << part[f] << "\n";
+  if (!seg) {
+    std::cerr << "cannot write " << prefix << ".seg\n";
+    return 3;
+  }
 
   std::printf("%s: %zu faces, %zu parts\n", input.c_str(), std::size_t(num_faces(mesh)), parts);
   std::printf("samples %zu, local GCs %zu, non-local GCs %zu, blocks %zu, joints %zu, candidates %zu\n",

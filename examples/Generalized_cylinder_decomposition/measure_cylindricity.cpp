@@ -9,6 +9,7 @@
 // polylines (default: control_profiles.polylines.txt). Lengths are normalized by the
 // bounding-box diagonal of the mesh, as the decomposition does.
 
+#include <CGAL/Generalized_cylinder_decomposition/IO/read_and_repair_mesh.h>
 #include <CGAL/Generalized_cylinder_decomposition/Cylindricity_measure.h>
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
 
@@ -54,10 +55,12 @@ int main(int argc, char** argv)
   const std::string output_path = argc > 3 ? argv[3] : "control_profiles.polylines.txt";
 
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(mesh_path, mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "error: cannot read a triangle mesh from " << mesh_path << "\n";
+  CGAL::Generalized_cylinder_decomposition::Mesh_repair_report repairs;
+  if (!CGAL::Generalized_cylinder_decomposition::read_and_repair_mesh(mesh_path, mesh, repairs)) {
+    std::cerr << mesh_path << ": " << repairs.error << "\n";
     return 1;
   }
+  for (const std::string& change : repairs.changes()) std::cout << "repaired: " << change << "\n";
   const std::vector<Point_3> axis = read_polyline(axis_path);
   if (axis.size() < 2) {
     std::cerr << "error: cannot read an axis polyline of two points or more from " << axis_path << "\n";

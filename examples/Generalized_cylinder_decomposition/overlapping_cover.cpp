@@ -6,6 +6,7 @@
 // INPUT is an OFF, OBJ or PLY triangle mesh (default: the bundled data/t_junction.off).
 
 #include <CGAL/generalized_cylinder_decomposition.h>
+#include <CGAL/Generalized_cylinder_decomposition/IO/read_and_repair_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -25,10 +26,12 @@ int main(int argc, char** argv)
 {
   const std::string input = argc > 1 ? argv[1] : std::string(GCD_DATA_DIR) + "/t_junction.off";
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(input, mesh) || faces(mesh).empty()) {
-    std::cerr << "cannot read a mesh from " << input << "\n";
+  CGAL::Generalized_cylinder_decomposition::Mesh_repair_report repairs;
+  if (!CGAL::Generalized_cylinder_decomposition::read_and_repair_mesh(input, mesh, repairs)) {
+    std::cerr << input << ": " << repairs.error << "\n";
     return 1;
   }
+  for (const std::string& change : repairs.changes()) std::cout << "repaired: " << change << "\n";
   auto part = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:part", 0).first;
   for (const bool overlapping : {false, true}) {
     std::vector<GCD::Generalized_cylinder<Mesh, Kernel>> cylinders;

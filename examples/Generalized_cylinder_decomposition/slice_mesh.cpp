@@ -4,6 +4,7 @@
 //
 // The plane goes through (px, py, pz) with normal (nx, ny, nz).
 
+#include <CGAL/Generalized_cylinder_decomposition/IO/read_and_repair_mesh.h>
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -12,6 +13,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace GCD = CGAL::Generalized_cylinder_decomposition;
@@ -25,10 +27,12 @@ int main(int argc, char** argv)
     return 2;
   }
   Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(argv[1], mesh) || !CGAL::is_triangle_mesh(mesh)) {
-    std::cerr << "error: cannot read a triangle mesh from " << argv[1] << "\n";
+  CGAL::Generalized_cylinder_decomposition::Mesh_repair_report repairs;
+  if (!CGAL::Generalized_cylinder_decomposition::read_and_repair_mesh(argv[1], mesh, repairs)) {
+    std::cerr << argv[1] << ": " << repairs.error << "\n";
     return 1;
   }
+  for (const std::string& change : repairs.changes()) std::cout << "repaired: " << change << "\n";
   double v[6];
   for (int i = 0; i < 6; ++i) v[i] = std::atof(argv[i + 2]);
   const Kernel::Plane_3 plane(Kernel::Point_3(v[0], v[1], v[2]), Kernel::Vector_3(v[3], v[4], v[5]));

@@ -24,22 +24,12 @@ namespace CGAL {
 namespace Generalized_cylinder_decomposition {
 namespace internal {
 
-// Runs the stages before the cover, calling `callback` (if any) after each with the
-// fraction of the work done; false when the callback stopped the run.
+// Runs the stages before the cover; false when the callback stopped the run.
 template <class Decomposition>
-bool run_stages_before_cover(Decomposition& decomposition, const std::function<bool(double)>& callback)
+bool run_stages_before_cover(Decomposition& decomposition)
 {
-  const auto go_on = [&](double fraction) { return !callback || callback(fraction); };
-  decomposition.sample();
-  if (!go_on(0.05)) return false;
-  decomposition.build_local_cylinders();
-  if (!go_on(0.5)) return false;
-  decomposition.merge();
-  if (!go_on(0.7)) return false;
-  decomposition.build_blocks_and_joints();
-  if (!go_on(0.75)) return false;
-  decomposition.build_candidates();
-  return go_on(0.9);
+  return decomposition.sample() && decomposition.build_local_cylinders() && decomposition.merge() &&
+         decomposition.build_blocks_and_joints() && decomposition.build_candidates();
 }
 
 // The cover by the solver of the named parameters; by default the exact cover, or the
@@ -162,9 +152,13 @@ in the input's coordinates.
     \cgalParamDefault{none}
   \cgalParamNEnd
   \cgalParamNBegin{callback}
-    \cgalParamDescription{called after each stage with the fraction of the work done;
-                          returning `false` stops the run, which then returns 0, leaves
-                          `face_part_map` as it was and sets `statistics->cancelled`}
+    \cgalParamDescription{called on the calling thread with the fraction of the work
+                          done, which never decreases: every 0.1 s or so inside the long
+                          stages and at the end of each stage. Returning `false` stops the
+                          run within a fraction of a second: the function then returns 0,
+                          leaves `face_part_map` and the output iterator untouched and sets
+                          `statistics->cancelled`. A last call with 1 comes once the output
+                          is written; what it returns is then ignored.}
     \cgalParamType{a callable `bool(double)`}
     \cgalParamDefault{none}
   \cgalParamNEnd
@@ -212,24 +206,25 @@ std::size_t generalized_cylinder_decomposition(const TriangleMesh& tm, FacePartM
     decomposition.statistics().total_seconds = clock.elapsed();
     if (statistics) *statistics = decomposition.statistics();
   };
-  const std::function<bool(double)> callback =
-      choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
-  if (!GCD::internal::run_stages_before_cover(decomposition, callback)) {
-    decomposition.statistics().cancelled = true;
+  const auto stopped = [&] {
     publish_statistics();
-    return 0;
-  }
-  std::vector<std::size_t> face_part;
+    return std::size_t(0);
+  };
+  if (!GCD::internal::run_stages_before_cover(decomposition)) return stopped();
   const bool overlapping = choose_parameter(get_parameter(np, internal_np::gcd_overlapping_cover), false);
-  auto parts = decomposition.parts(GCD::internal::solve_cover(decomposition, np, overlapping), face_part);
-  if (!overlapping && choose_parameter(get_parameter(np, internal_np::gcd_boundary_refinement), true))
-    decomposition.refine_boundaries(parts, face_part);
+  const GCD::Set_cover cover = GCD::internal::solve_cover(decomposition, np, overlapping);
+  if (decomposition.cancelled()) return stopped();
+  std::vector<std::size_t> face_part;
+  auto parts = decomposition.parts(cover, face_part);
+  if (!overlapping && choose_parameter(get_parameter(np, internal_np::gcd_boundary_refinement), true) &&
+      !decomposition.refine_boundaries(parts, face_part))
+    return stopped();
   const auto& face_list = decomposition.face_list();
   for (std::size_t i = 0; i < face_list.size(); ++i) put(face_part_map, face_list[i], face_part[i]);
   auto output = choose_parameter(get_parameter(np, internal_np::gcd_generalized_cylinders), Emptyset_iterator());
   for (const auto& gc : parts) *output++ = gc;
   publish_statistics();
-  if (callback) callback(1.);
+  decomposition.finish();
   return parts.size();
 }
 

@@ -20,3 +20,11 @@ if(GCD_SANITIZE)
   # the decomposition runs on three synthetic shapes under the sanitizers, all fifteen otherwise
   target_compile_definitions(test_decomposition PRIVATE GCD_REDUCED_SUITE)
 endif()
+
+# The manual's table of unusual input: the reader and repair, the decomposition, and the
+# exit code of the decompose_mesh example, when it is built.
+gcd_add_test(test_unusual_input)
+if(TARGET decompose_mesh)
+  target_compile_definitions(test_unusual_input PRIVATE GCD_DECOMPOSE_MESH="$<TARGET_FILE:decompose_mesh>")
+  add_dependencies(test_unusual_input decompose_mesh)
+endif()

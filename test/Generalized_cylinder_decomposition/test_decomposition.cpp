@@ -16,6 +16,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 #endif
 
 #include <algorithm>
@@ -24,6 +25,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <iterator>
 #include <map>
 #include <set>
@@ -221,15 +223,17 @@ TEST(Decomposition, SameSeedSameLabelsAnyThreadCount)
 {
   const auto& shape = shape_named("y_junction");
   const Decomposed a = decompose(shape.mesh, CGAL::parameters::overlapping_cover(false).random_seed(7u));
-  Decomposed b;
-  {
 #ifdef CGAL_LINKED_WITH_TBB
-    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-#endif
-    b = decompose(shape.mesh, CGAL::parameters::overlapping_cover(false).random_seed(7u));
+  for (int threads : {1, 2, 8}) {
+    // the arena has that many slots, and the global limit lets TBB start that many threads
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    Decomposed b;
+    tbb::task_arena(threads).execute(
+        [&] { b = decompose(shape.mesh, CGAL::parameters::overlapping_cover(false).random_seed(7u)); });
+    EXPECT_EQ(a.labels, b.labels) << threads << " threads";
+    EXPECT_EQ(a.statistics.objective, b.statistics.objective) << threads << " threads";
   }
-  EXPECT_EQ(a.labels, b.labels);
-  EXPECT_EQ(a.statistics.objective, b.statistics.objective);
+#endif
   const Decomposed c = decompose(shape.mesh, CGAL::parameters::overlapping_cover(false).random_seed(7u));
   EXPECT_EQ(a.labels, c.labels);
 }
@@ -339,23 +343,73 @@ TEST(Decomposition, BadInputRaisesInvalidInput)
                GCD::Invalid_input);
 }
 
-TEST(Decomposition, CallbackCanCancel)
+// The run stops at the first call of the callback that returns false, whatever the stage
+// (a call past each threshold exists: the end of every stage calls it), and leaves the
+// output untouched; the fractions never go back.
+TEST(Decomposition, CallbackCancelsInAnyStage)
 {
-  const auto& shape = shapes()[0];
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::t_junction();
+  std::vector<double> whole_run;
   std::map<face_descriptor, std::size_t> parts;
-  for (face_descriptor f : faces(shape.mesh)) parts[f] = 77;
-  auto map = boost::make_assoc_property_map(parts);
-  GCD::Decomposition_statistics statistics;
-  std::vector<double> seen;
-  const std::size_t n = CGAL::generalized_cylinder_decomposition(
-      shape.mesh, map, CGAL::parameters::statistics(&statistics).callback(std::function<bool(double)>([&](double x) {
-        seen.push_back(x);
-        return x < 0.4;
+  CGAL::generalized_cylinder_decomposition<CGAL::Sequential_tag>(
+      shape.mesh, boost::make_assoc_property_map(parts), CGAL::parameters::callback(std::function<bool(double)>([&](double x) {
+        whole_run.push_back(x);
+        return true;
       })));
-  EXPECT_EQ(n, 0u);
-  EXPECT_TRUE(statistics.cancelled);
-  EXPECT_EQ(seen.size(), 2u);
-  for (face_descriptor f : faces(shape.mesh)) EXPECT_EQ(parts[f], 77u);
+  ASSERT_GE(whole_run.size(), 8u);  // the end of each of the seven stages, and the last call
+  EXPECT_TRUE(std::is_sorted(whole_run.begin(), whole_run.end()));
+  EXPECT_EQ(whole_run.back(), 1.);
+  for (double threshold : {0., 0.01, 0.1, 0.3, 0.5, 0.7, 0.86, 0.9, 0.93, 0.97}) {
+    std::map<face_descriptor, std::size_t> untouched;
+    for (face_descriptor f : faces(shape.mesh)) untouched[f] = 77;
+    std::vector<GCD::Generalized_cylinder<Mesh, Kernel>> cylinders;
+    GCD::Decomposition_statistics statistics;
+    std::vector<double> seen;
+    const std::size_t n = CGAL::generalized_cylinder_decomposition<CGAL::Sequential_tag>(
+        shape.mesh, boost::make_assoc_property_map(untouched),
+        CGAL::parameters::statistics(&statistics)
+            .generalized_cylinders(std::back_inserter(cylinders))
+            .callback(std::function<bool(double)>([&](double x) {
+              seen.push_back(x);
+              return x <= threshold;
+            })));
+    EXPECT_EQ(n, 0u) << "stopped past " << threshold;
+    EXPECT_TRUE(statistics.cancelled);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_GT(seen.back(), threshold);
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end() - 1, [&](double x) { return x <= threshold; }))
+        << "the callback was called again after it returned false";
+    EXPECT_TRUE(cylinders.empty());
+    for (face_descriptor f : faces(shape.mesh)) EXPECT_EQ(untouched[f], 77u);
+  }
+}
+
+// A stage's polls reach the callback as fractions within the stage's range that never go
+// back, only on the thread that began the stage, and none after it returned false.
+TEST(Progress, PollsInsideAStageAndStopsOnTheOwnerThread)
+{
+  std::vector<double> seen;
+  GI::Progress progress(
+      [&](double x) {
+        seen.push_back(x);
+        return x < 0.3;
+      },
+      0.);
+  progress.begin_stage(0.2, 0.6);
+  progress.poll(0.1);
+  progress.poll(0.05);  // a share that goes back is reported as the last one
+  EXPECT_THROW(progress.poll(0.5), GI::Run_cancelled);
+  EXPECT_TRUE(progress.cancelled());
+  EXPECT_THROW(progress.poll(0.6), GI::Run_cancelled);
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_DOUBLE_EQ(seen[0], 0.24);
+  EXPECT_DOUBLE_EQ(seen[1], 0.24);
+  EXPECT_DOUBLE_EQ(seen[2], 0.4);
+  EXPECT_FALSE(progress.end_stage());
+
+  GI::Progress other_thread([&](double) { ADD_FAILURE() << "called off the owner thread"; return true; }, 0.);
+  other_thread.begin_stage(0., 1.);
+  std::thread([&] { other_thread.poll(0.5); }).join();
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/No_cover_found.h>
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
 #include <CGAL/Generalized_cylinder_decomposition/Set_cover_result.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Progress.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Stage_clock.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/polyline.h>
@@ -36,8 +37,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -96,6 +99,12 @@ cylinders, building blocks and the joints between them, the candidate cylinders 
 blocks and joints, and the cover chosen among them. Each stage is a member function to
 be called in that order, and its result can be read after it. The free function
 `CGAL::generalized_cylinder_decomposition()` runs all of them.
+
+With a `callback` among the named parameters of the constructor, every stage calls it
+on the calling thread with the fraction of the run done (every 0.1 s or so inside the
+long stages, and at the end of each stage), and stops when it returns `false`: the
+stage then returns `false` (`solve()` an empty cover), `cancelled()` becomes true, the
+results of the stage are incomplete and no later stage may be called.
 
 The result types of the stages before the cover are the package's internal types: they
 may change from one release to the next, and only the counts of
@@ -157,7 +166,7 @@ public:
   \param np the named parameters of `CGAL::generalized_cylinder_decomposition()` that the
          stages take: `number_of_samples`, `random_seed`, `cylindricity_threshold`,
          `description_length`, `profile_weight`, `tolerance`, `cylindricity_measure`,
-         `vertex_point_map` and `geom_traits`; the others are ignored
+         `callback`, `vertex_point_map` and `geom_traits`; the others are ignored
 
   \throws Invalid_input for a mesh without faces or extent, a face that is not a
           triangle, a coordinate that is not finite, or a parameter out of its range
@@ -169,12 +178,15 @@ public:
                                         get_const_property_map(vertex_point, tm))),
       measure_(internal::measure_of<Measure, Geom_traits>(np)),
       parameters_(pipeline_parameters(np)),
+      progress_(parameters::choose_parameter(parameters::get_parameter(np, internal_np::callback),
+                                             std::function<bool(double)>())),
       slicer_(tm, vpm_, parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, internal_np::geom_traits)))
   {
-    if (faces(tm).empty()) throw Invalid_input("generalized_cylinder_decomposition: the mesh has no face");
+    if (faces(tm).empty()) throw Invalid_input("generalized_cylinder_decomposition: the mesh has no face; nothing to decompose");
     normalization_length_ = bounding_box_diagonal();
     if (!(normalization_length_ > 0.))
-      throw Invalid_input("generalized_cylinder_decomposition: the mesh has no extent");
+      throw Invalid_input("generalized_cylinder_decomposition: the mesh has no extent (all its vertices are at "
+                          "one point); nothing to decompose");
     spacing_ = parameters_.section_spacing * normalization_length_;
     index_faces();
   }
@@ -183,81 +195,72 @@ public:
   /// \name Stages, in the order they must be called
   /// @{
 
-  /// draws the surface samples (blue noise, deterministic for the seed)
-  void sample()
+  /// draws the surface samples (blue noise, deterministic for the seed).
+  /// \returns false if the callback stopped the run
+  bool sample()
   {
-    samples_ = internal::sample_surface(tm_, vpm_, parameters_.number_of_samples, parameters_.random_seed);
-    statistics_.samples = samples_.size();
-    statistics_.sampling_seconds = clock_.lap();
-    stage_ = Stage::sampled;
+    return run_stage(Stage::sampled, 0., 0.02, [&] {
+      samples_ = internal::sample_surface(tm_, vpm_, parameters_.number_of_samples, parameters_.random_seed);
+      statistics_.samples = samples_.size();
+      statistics_.sampling_seconds = clock_.lap();
+    });
   }
 
   /// finds the local cylinders at the samples.
   /// \pre `sample()` was called
-  void build_local_cylinders()
+  /// \returns false if the callback stopped the run
+  bool build_local_cylinders()
   {
     CGAL_precondition(stage_ >= Stage::sampled);
-    local_ = internal::local_cylinders<ConcurrencyTag>(slicer_, measure_, samples_, normalization_length_,
-                                                      parameters_.local);
-    statistics_.local_cylinders = local_.size();
-    statistics_.local_cylinder_seconds = clock_.lap();
-    stage_ = Stage::local;
+    return run_stage(Stage::local, 0.02, 0.45, [&] {
+      local_ = internal::local_cylinders<ConcurrencyTag>(slicer_, measure_, samples_, normalization_length_,
+                                                        parameters_.local, &progress_);
+      statistics_.local_cylinders = local_.size();
+      statistics_.local_cylinder_seconds = clock_.lap();
+    });
   }
 
   /// merges the local cylinders into non-local ones, in two merge orders (the lazy
   /// merging by largest gain, and the greedy growth of the paper's Figure 7, side by
   /// side), each merged cylinder then taking the simplest description found for it.
   /// \pre `build_local_cylinders()` was called
-  void merge()
+  /// \returns false if the callback stopped the run
+  bool merge()
   {
     CGAL_precondition(stage_ >= Stage::local);
-    const std::vector<Cylinder> local = measured_local_cylinders();
-    std::vector<Cylinder> grown;
-    std::size_t merges_measured[2] = {0, 0};
-    internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
-      if (order == 0)
-        non_local_ = internal::merge_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
-                                               merges_measured[0]);
-      else
-        grown = internal::grow_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
-                                         merges_measured[1]);
-    });
-    statistics_.merges_tried = merges_measured[0] + merges_measured[1];
-    internal::take_cheaper_of_same_cover(non_local_, grown, area_, parameters_.same_cover);
-    internal::parallel_loop<ConcurrencyTag>(non_local_.size(), [&](std::size_t c) {
-      internal::describe_afresh(slicer_, measure_, non_local_[c], spacing_, normalization_length_);
-    });
-    statistics_.non_local_cylinders = non_local_.size();
-    statistics_.merging_seconds = clock_.lap();
-    stage_ = Stage::merged;
+    return run_stage(Stage::merged, 0.45, 0.85, [&] { merge_in_two_orders(); });
   }
 
   /// drops the non-local cylinders contained in or crossing larger ones, and splits the
   /// surface into building blocks and joints.
   /// \pre `merge()` was called
-  void build_blocks_and_joints()
+  /// \returns false if the callback stopped the run
+  bool build_blocks_and_joints()
   {
     CGAL_precondition(stage_ >= Stage::merged);
-    non_local_ = internal::drop_contained_or_crossing(std::move(non_local_), neighbours_, area_, parameters_.blocks);
-    blocks_ = internal::building_blocks(non_local_, neighbours_, area_, parameters_.blocks);
-    statistics_.building_blocks = blocks_.blocks.size();
-    statistics_.joints = blocks_.joints.size();
-    statistics_.building_block_seconds = clock_.lap();
-    stage_ = Stage::blocks;
+    return run_stage(Stage::blocks, 0.85, 0.88, [&] {
+      non_local_ = internal::drop_contained_or_crossing(std::move(non_local_), neighbours_, area_, parameters_.blocks);
+      blocks_ = internal::building_blocks(non_local_, neighbours_, area_, parameters_.blocks);
+      statistics_.building_blocks = blocks_.blocks.size();
+      statistics_.joints = blocks_.joints.size();
+      statistics_.building_block_seconds = clock_.lap();
+    });
   }
 
   /// builds the candidate cylinders over the blocks and joints, with their costs.
   /// \pre `build_blocks_and_joints()` was called
-  void build_candidates()
+  /// \returns false if the callback stopped the run
+  bool build_candidates()
   {
     CGAL_precondition(stage_ >= Stage::blocks);
-    candidates_ = internal::Candidate_builder<ConcurrencyTag, Measure, Cylinder>(
-                      measure_, non_local_, blocks_, joint_centroids(), normalization_length_, parameters_.candidates)
-                      .build();
-    statistics_.chains = candidates_.chains;
-    statistics_.candidate_cylinders = candidates_.candidates.size();
-    statistics_.candidate_seconds = clock_.lap();
-    stage_ = Stage::candidates;
+    return run_stage(Stage::candidates, 0.88, 0.92, [&] {
+      candidates_ = internal::Candidate_builder<ConcurrencyTag, Measure, Cylinder>(
+                        measure_, non_local_, blocks_, joint_centroids(), normalization_length_, parameters_.candidates)
+                        .build();
+      statistics_.chains = candidates_.chains;
+      statistics_.candidate_cylinders = candidates_.candidates.size();
+      statistics_.candidate_seconds = clock_.lap();
+    });
   }
 
   /*!
@@ -267,24 +270,16 @@ public:
 
   \tparam CoverSolver a model of `CoverSolver`
   \pre `build_candidates()` was called
+  \returns the cover; an empty one if the callback stopped the run
   \throws No_cover_found if the solver finds no cover even then
   */
   template <class CoverSolver>
   Set_cover solve(const CoverSolver& solver)
   {
     CGAL_precondition(stage_ >= Stage::candidates);
-    Set_cover_result result = solver(number_of_elements(), candidate_sets(), candidate_costs(), element_weights());
-    if (result.covers.empty()) {
-      add_joints_alone();
-      result = solver(number_of_elements(), candidate_sets(), candidate_costs(), element_weights());
-    }
-    if (result.covers.empty())
-      throw No_cover_found("generalized_cylinder_decomposition: the cover solver found no cover");
-    statistics_.proven_optimal = result.proven_optimal;
-    statistics_.explored_nodes = result.explored_nodes;
-    statistics_.objective = result.covers.front().cost;
-    statistics_.cover_seconds = clock_.lap();
-    return result.covers.front();
+    Set_cover cover;
+    run_stage(Stage::solved, 0.92, 0.96, [&] { cover = cheapest_cover(solver); });
+    return cover;
   }
 
   /*!
@@ -330,19 +325,31 @@ public:
 
   \pre `parts` and `face_part` are what `parts()` returned and set, for a cover whose
   parts do not overlap
+  \returns false if the callback stopped the run: `parts` and `face_part` are then as
+  they were
   */
-  void refine_boundaries(std::vector<Part>& parts, std::vector<std::size_t>& face_part)
+  bool refine_boundaries(std::vector<Part>& parts, std::vector<std::size_t>& face_part)
   {
     CGAL_precondition(parts.size() == part_candidates_.size());
-    std::vector<internal::Part_profiles> profiles;
-    for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
-    internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
-        tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
-        .refine(face_part, profiles);
+    std::vector<std::size_t> refined = face_part;
+    const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
+      std::vector<internal::Part_profiles> profiles;
+      for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
+      internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
+          tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
+          .refine(refined, profiles);
+      statistics_.boundary_seconds = clock_.lap();
+    });
+    if (!done) return false;
+    face_part = std::move(refined);
     reassign_faces(parts, face_part);
     statistics_.parts = parts.size();
-    statistics_.boundary_seconds = clock_.lap();
+    return true;
   }
+
+  /// calls the callback, if any, a last time with 1, once the caller has its output; what
+  /// it returns is then ignored
+  void finish() { progress_.finish(); }
   /// @}
 
   /// \name Results of the stages
@@ -353,14 +360,7 @@ public:
   /// the local cylinders, in sample order
   const std::vector<Local_cylinder>& local_cylinders() const { return local_; }
   /// the local cylinders as merging takes them: their sections centred on their profiles, measured again
-  std::vector<Cylinder> measured_local_cylinders() const
-  {
-    std::vector<Cylinder> cylinders;
-    for (const Local_cylinder& l : local_)
-      cylinders.push_back(
-          internal::measured_local_cylinder(measure_, l, slicer_.face_index_map(), normalization_length_));
-    return cylinders;
-  }
+  std::vector<Cylinder> measured_local_cylinders() const { return measured_local_cylinders(nullptr); }
   /// the non-local cylinders: after `merge()`, all of them; after `build_blocks_and_joints()`, those kept
   const std::vector<Cylinder>& non_local_cylinders() const { return non_local_; }
   /// the building blocks and joints
@@ -371,6 +371,8 @@ public:
   std::size_t number_of_elements() const { return blocks_.blocks.size() + blocks_.joints.size(); }
   /// the counts and times of the stages run so far
   Decomposition_statistics& statistics() { return statistics_; }
+  /// whether the callback stopped the run
+  bool cancelled() const { return statistics_.cancelled; }
   /// @}
 
   /// \name Access
@@ -391,7 +393,86 @@ public:
   /// @}
 
 private:
-  enum class Stage { created, sampled, local, merged, blocks, candidates };
+  enum class Stage { created, sampled, local, merged, blocks, candidates, solved, refined };
+
+  // `work` as the stage that reaches `reached`, the fractions [from, to] of the run; false
+  // (and cancelled) when the callback stopped it, inside or at its end
+  template <class Work>
+  bool run_stage(Stage reached, double from, double to, const Work& work)
+  {
+    CGAL_precondition(!cancelled());
+    progress_.begin_stage(from, to);
+    try {
+      work();
+    } catch (const internal::Run_cancelled&) {
+      statistics_.cancelled = true;
+      return false;
+    }
+    if (!progress_.end_stage()) {
+      statistics_.cancelled = true;
+      return false;
+    }
+    stage_ = std::max(stage_, reached);
+    return true;
+  }
+
+  void merge_in_two_orders()
+  {
+    const std::vector<Cylinder> local = measured_local_cylinders(&progress_);
+    std::vector<Cylinder> grown;
+    std::size_t merges_measured[2] = {0, 0};
+    internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
+      if (order == 0)
+        non_local_ = internal::merge_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+                                               merges_measured[0], &progress_);
+      else
+        grown = internal::grow_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+                                         merges_measured[1], &progress_);
+    });
+    statistics_.merges_tried = merges_measured[0] + merges_measured[1];
+    internal::take_cheaper_of_same_cover(non_local_, grown, area_, parameters_.same_cover);
+    internal::parallel_loop<ConcurrencyTag>(
+        non_local_.size(),
+        [&](std::size_t c) {
+          internal::describe_afresh(slicer_, measure_, non_local_[c], spacing_, normalization_length_);
+        },
+        &progress_);
+    statistics_.non_local_cylinders = non_local_.size();
+    statistics_.merging_seconds = clock_.lap();
+  }
+
+  std::vector<Cylinder> measured_local_cylinders(internal::Progress* progress) const
+  {
+    std::vector<std::optional<Cylinder>> measured(local_.size());
+    internal::parallel_loop<ConcurrencyTag>(
+        local_.size(),
+        [&](std::size_t i) {
+          measured[i] =
+              internal::measured_local_cylinder(measure_, local_[i], slicer_.face_index_map(), normalization_length_);
+        },
+        progress);
+    std::vector<Cylinder> cylinders;
+    for (auto& cylinder : measured) cylinders.push_back(std::move(*cylinder));
+    return cylinders;
+  }
+
+  // the solver's cheapest cover; with the joints as candidates alone if it finds none
+  template <class CoverSolver>
+  Set_cover cheapest_cover(const CoverSolver& solver)
+  {
+    Set_cover_result result = solver(number_of_elements(), candidate_sets(), candidate_costs(), element_weights());
+    if (result.covers.empty()) {
+      add_joints_alone();
+      result = solver(number_of_elements(), candidate_sets(), candidate_costs(), element_weights());
+    }
+    if (result.covers.empty())
+      throw No_cover_found("generalized_cylinder_decomposition: the cover solver found no cover");
+    statistics_.proven_optimal = result.proven_optimal;
+    statistics_.explored_nodes = result.explored_nodes;
+    statistics_.objective = result.covers.front().cost;
+    statistics_.cover_seconds = clock_.lap();
+    return result.covers.front();
+  }
 
   template <class NamedParameters>
   static internal::Pipeline_parameters pipeline_parameters(const NamedParameters& np)
@@ -404,7 +485,8 @@ private:
     p.local.cylindricity_threshold = choose_parameter(get_parameter(np, internal_np::gcd_cylindricity_threshold),
                                                       p.local.cylindricity_threshold);
     if (p.number_of_samples == 0 || !(p.local.cylindricity_threshold > 0.))
-      throw Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range");
+      throw Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range: number_of_samples "
+                          "must be at least 1 and cylindricity_threshold positive");
     return p;
   }
 
@@ -565,6 +647,7 @@ private:
   Vertex_point_map vpm_;
   Measure measure_;
   internal::Pipeline_parameters parameters_;
+  internal::Progress progress_;
   Slicer slicer_;
   double normalization_length_ = 1.;
   double spacing_ = 0.01;

@@ -8,7 +8,7 @@
 
 #include <CGAL/Generalized_cylinder_decomposition/Invalid_input.h>
 #include <CGAL/Generalized_cylinder_decomposition/Set_cover_result.h>
-#include <CGAL/Generalized_cylinder_decomposition/internal/8_cover/dancing_links.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/8_cover/independent_parts.h>
 
 #include <cmath>
 #include <cstddef>
@@ -22,8 +22,10 @@ namespace Generalized_cylinder_decomposition {
 
 The default solver of the decomposition: the minimum-cost exact cover, in which every
 element is in exactly one chosen set, by Knuth's Algorithm X on dancing links with
-branch and bound. It can enumerate the `k` cheapest exact covers. After `node_budget`
-search nodes it stops and returns the best covers found, flagged as not proven optimal.
+branch and bound. It can enumerate the `k` cheapest exact covers. The problem is first
+cut into its independent parts (elements that no chain of sets links, such as the
+components of a mesh), each searched on its own. After `node_budget` search nodes in a
+part, its search stops with the best covers found, flagged as not proven optimal.
 
 \cgalModels `CoverSolver`
 */
@@ -32,7 +34,8 @@ class Exact_cover_solver
 public:
   /*!
   \param k how many of the cheapest covers to return (1)
-  \param node_budget the number of search nodes after which the search stops; 0 for no limit
+  \param node_budget the number of search nodes after which the search of an independent
+         part stops; 0 for no limit
   */
   explicit Exact_cover_solver(std::size_t k = 1, std::size_t node_budget = 10000000) : k_(k), node_budget_(node_budget)
   {
@@ -47,9 +50,9 @@ public:
                               const std::vector<double>& costs) const
   {
     check(number_of_elements, sets, costs);
-    internal::Dancing_links links(number_of_elements, sets, costs);
     Set_cover_result result;
-    for (internal::Cover& cover : links.cheapest(k_, node_budget_, result.proven_optimal, result.explored_nodes))
+    for (internal::Cover& cover : internal::cheapest_exact_covers(number_of_elements, sets, costs, k_, node_budget_,
+                                                                  result.proven_optimal, result.explored_nodes))
       result.covers.push_back(Set_cover{std::move(cover.sets), cover.cost});
     return result;
   }
@@ -65,7 +68,7 @@ public:
 
   /// how many covers it returns at most
   std::size_t k() const { return k_; }
-  /// the search nodes after which it stops; 0 for no limit
+  /// the search nodes after which the search of an independent part stops; 0 for no limit
   std::size_t node_budget() const { return node_budget_; }
 
   /// \cond SKIP_IN_MANUAL

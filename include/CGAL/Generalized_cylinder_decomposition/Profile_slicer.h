@@ -12,6 +12,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/Plane_section_walker.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -20,6 +21,7 @@
 
 #include <boost/variant/get.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -112,7 +114,10 @@ public:
       tree_(checked(tm, vpm).first, faces(tm).second, tm, vpm)
   {
     tree_.build();
-    if (!tree_.empty()) tree_.accelerate_distance_queries();
+    if (!tree_.empty()) {
+      tree_.accelerate_distance_queries();
+      ray_length_ = ray_length(tree_.bbox());
+    }
   }
   /// @}
 
@@ -233,8 +238,8 @@ public:
       const double angle = 2. * 3.14159265358979323846 * k / directions;
       const internal::Vec3 d = internal::add(internal::scale(frame.u, std::cos(angle)),
                                              internal::scale(frame.v, std::sin(angle)));
-      const auto hit = tree_.first_intersection(
-          typename Geom_traits::Ray_3(center, Vector_3(d[0], d[1], d[2])));
+      const auto hit = tree_.first_intersection(typename Geom_traits::Ray_3(
+          center, Vector_3(ray_length_ * d[0], ray_length_ * d[1], ray_length_ * d[2])));
       if (!hit) continue;
       const Point_3* hit_point = boost::get<Point_3>(&hit->first);
       const Point_3 start = hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hit->first).source();
@@ -279,14 +284,29 @@ private:
   // The faces of `tm`, once checked: run before the tree is built from them.
   static auto checked(const TriangleMesh& tm, const Vertex_point_map& vpm)
   {
-    if (!is_triangle_mesh(tm)) throw Invalid_input("Profile_slicer: the mesh has a face that is not a triangle");
+    if (!is_triangle_mesh(tm))
+      throw Invalid_input("Profile_slicer: the mesh has a face that is not a triangle; triangulate it first "
+                          "(CGAL::Polygon_mesh_processing::triangulate_faces(), or read the file with "
+                          "Generalized_cylinder_decomposition::read_and_repair_mesh())");
     for (auto v : vertices(tm)) {
       const Point_3& p = get(vpm, v);
       if (!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
           !std::isfinite(CGAL::to_double(p.z())))
-        throw Invalid_input("Profile_slicer: a vertex has a coordinate that is not finite");
+        throw Invalid_input("Profile_slicer: a vertex has a coordinate that is not finite; remove the faces "
+                            "that use it (read_and_repair_mesh() does)");
     }
     return faces(tm);
+  }
+
+  // A ray is stored as two points: its direction is scaled to reach past the mesh from
+  // any point of it, so that the second point differs from the first at any magnitude of
+  // the coordinates (a unit step from 1e30 is lost to rounding).
+  static double ray_length(const Bbox_3& box)
+  {
+    double length = 0.;
+    for (int k = 0; k < 3; ++k)
+      length += (box.max(k) - box.min(k)) + std::max(std::abs(box.min(k)), std::abs(box.max(k)));
+    return length > 0. ? length : 1.;
   }
 
   Walker make_walker(const Plane_3& plane) const
@@ -361,6 +381,7 @@ private:
   Geom_traits gt_;
   Face_index_map face_index_;
   AABB_tree tree_;
+  double ray_length_ = 1.;
 };
 
 }  // namespace Generalized_cylinder_decomposition

@@ -8,7 +8,10 @@
 
 // `process(i)` for every i in [0, count), on TBB's threads when the concurrency tag asks
 // for it and TBB is there. Each call must write only to its own slot of the output, so
-// that the result does not depend on the number of threads.
+// that the result does not depend on the number of threads. With a progress, each item
+// done is polled, so that the loop stops (by Run_cancelled) when the caller asks.
+
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Progress.h>
 
 #include <CGAL/tags.h>
 
@@ -25,7 +28,7 @@ namespace Generalized_cylinder_decomposition {
 namespace internal {
 
 template <class ConcurrencyTag, class Process>
-void parallel_loop(std::size_t count, const Process& process)
+void parallel_loop_without_progress(std::size_t count, const Process& process)
 {
 #ifdef CGAL_LINKED_WITH_TBB
   if constexpr (std::is_convertible<ConcurrencyTag, Parallel_tag>::value) {
@@ -36,6 +39,17 @@ void parallel_loop(std::size_t count, const Process& process)
   }
 #endif
   for (std::size_t i = 0; i < count; ++i) process(i);
+}
+
+template <class ConcurrencyTag, class Process>
+void parallel_loop(std::size_t count, const Process& process, Progress* progress = nullptr)
+{
+  if (progress == nullptr) return parallel_loop_without_progress<ConcurrencyTag>(count, process);
+  Progress::Counter counter(*progress, count);
+  parallel_loop_without_progress<ConcurrencyTag>(count, [&](std::size_t i) {
+    process(i);
+    counter.item_done();
+  });
 }
 
 }  // namespace internal

@@ -239,11 +239,13 @@ local_cylinder(const Slicer& slicer, const Measure& measure, std::size_t sample_
   return cylinder;
 }
 
-// Every local cylinder of every sample, in sample order, then ROSA order.
+// Every local cylinder of every sample, in sample order, then ROSA order; each sample
+// done polls `progress`, if any.
 template <class ConcurrencyTag, class Slicer, class Measure, class FaceDescriptor>
 std::vector<Local_cylinder<typename Measure::Evaluation, FaceDescriptor>>
 local_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<Surface_sample<FaceDescriptor>>& samples,
-                double normalization_length, const Local_cylinder_parameters& parameters)
+                double normalization_length, const Local_cylinder_parameters& parameters,
+                Progress* progress = nullptr)
 {
   using Cylinder = Local_cylinder<typename Measure::Evaluation, FaceDescriptor>;
   std::vector<std::vector<Cylinder>> per_sample(samples.size());
@@ -253,7 +255,7 @@ local_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<
       if (auto cylinder = local_cylinder(slicer, measure, i, axis, normalization_length, parameters))
         per_sample[i].push_back(std::move(*cylinder));
   };
-  parallel_loop<ConcurrencyTag>(samples.size(), process);
+  parallel_loop<ConcurrencyTag>(samples.size(), process, progress);
   std::vector<Cylinder> cylinders;
   for (auto& list : per_sample)
     for (auto& cylinder : list) cylinders.push_back(std::move(cylinder));

@@ -40,11 +40,13 @@ struct Greedy_decomposition
   double objective = 0.;
 };
 
-// The grown cylinders, in the order of their seeds; counts the merges measured.
+// The grown cylinders, in the order of their seeds; counts the merges measured, and polls
+// `progress` (if any) after each.
 template <class Slicer, class Measure, class Cylinder>
 std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<Cylinder>& local,
                                      const std::vector<std::vector<std::size_t>>& neighbours, double spacing,
-                                     double normalization_length, std::size_t& measured)
+                                     double normalization_length, std::size_t& measured,
+                                     Progress* progress = nullptr)
 {
   const auto covering = face_incidence(local, neighbours.size());
   std::vector<std::size_t> order(local.size());
@@ -59,7 +61,9 @@ std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measur
   // the cover only grows, so the unused local cylinders it overlaps or touches are kept
   // as a frontier, cheapest first, extended by the faces each merge adds
   std::vector<std::size_t> scanned(neighbours.size(), std::size_t(-1));
+  std::size_t seeds_done = 0;
   for (std::size_t seed : order) {
+    ++seeds_done;
     if (used[seed]) continue;
     used[seed] = true;
     Cylinder current = local[seed];
@@ -87,6 +91,7 @@ std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measur
       frontier.erase(next);
       Cylinder merged = merged_cylinder(slicer, measure, current, local[c], spacing, normalization_length);
       ++measured;
+      if (progress != nullptr) progress->poll(double(seeds_done) / double(order.size() + 1));
       if (!used[c] && merged.cylindricity() < current.cylindricity() + local[c].cylindricity()) {
         thin_sections(merged.sections, spacing);
         std::vector<std::size_t> added;

@@ -14,6 +14,7 @@
 // sections of both (see merged_sections.h), so a merge cuts new profiles only in the gap
 // between them.
 
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Progress.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Measured_cylinder.h>
@@ -49,12 +50,13 @@ Cylinder merged_cylinder(const Slicer& slicer, const Measure& measure, const Cyl
   return merged;
 }
 
-// The pairs (i < j) of cylinders whose covers share a face or an edge.
+// The pairs (i < j) of cylinders whose covers share a face or an edge; polls `progress`
+// (if any) after each cylinder, since wide covers that overlap make this long.
 template <class Cylinder, class FaceNeighbours>
 std::vector<std::pair<std::uint32_t, std::uint32_t>>
 overlapping_or_touching_pairs(const std::vector<Cylinder>& cylinders,
                               const std::vector<std::vector<std::uint32_t>>& covering,
-                              const FaceNeighbours& neighbours)
+                              const FaceNeighbours& neighbours, Progress* progress = nullptr)
 {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::vector<std::uint32_t> stamp(cylinders.size(), std::uint32_t(-1));
@@ -70,6 +72,7 @@ overlapping_or_touching_pairs(const std::vector<Cylinder>& cylinders,
       visit(f);
       for (std::size_t g : neighbours[f]) visit(g);
     }
+    if (progress != nullptr) progress->poll(0.);
   }
   std::sort(pairs.begin(), pairs.end());
   return pairs;
@@ -91,13 +94,13 @@ class Lazy_merging
 public:
   Lazy_merging(const Slicer& slicer, const Measure& measure, std::vector<Cylinder> cylinders,
                const std::vector<std::vector<std::size_t>>& face_neighbours, double spacing,
-               double normalization_length)
+               double normalization_length, Progress* progress = nullptr)
     : slicer_(slicer), measure_(measure), cylinders_(std::move(cylinders)), spacing_(spacing),
       normalization_length_(normalization_length), alive_(cylinders_.size(), true), adjacent_(cylinders_.size()),
       queue_(before)
   {
     const auto covering = face_incidence(cylinders_, face_neighbours.size());
-    for (const auto& [i, j] : overlapping_or_touching_pairs(cylinders_, covering, face_neighbours)) {
+    for (const auto& [i, j] : overlapping_or_touching_pairs(cylinders_, covering, face_neighbours, progress)) {
       adjacent_[i].push_back(j);
       adjacent_[j].push_back(i);
       known_gain_[key(i, j)] = estimate(i, j);
@@ -105,15 +108,20 @@ public:
     }
   }
 
-  // the cylinders left, in the order of their creation; counts the merges measured
-  std::vector<Cylinder> run(std::size_t& measured)
+  // the cylinders left, in the order of their creation; counts the merges measured, and
+  // polls `progress` (if any) after each
+  std::vector<Cylinder> run(std::size_t& measured, Progress* progress)
   {
+    std::size_t measured_here = 0;
     while (!queue_.empty()) {
       const Trial trial = queue_.top();
       queue_.pop();
       if (!alive_[trial.a] || !alive_[trial.b]) continue;
       ++measured;
       try_merge(trial);
+      // the queue's length is a bound of the merges left, so the share only grows as it empties
+      ++measured_here;
+      if (progress != nullptr) progress->poll(double(measured_here) / double(measured_here + queue_.size()));
     }
     std::vector<Cylinder> left;
     for (std::size_t c = 0; c < cylinders_.size(); ++c)
@@ -189,11 +197,12 @@ private:
 template <class Slicer, class Measure, class Cylinder>
 std::vector<Cylinder> merge_cylinders(const Slicer& slicer, const Measure& measure, std::vector<Cylinder> cylinders,
                                       const std::vector<std::vector<std::size_t>>& face_neighbours, double spacing,
-                                      double normalization_length, std::size_t& measured)
+                                      double normalization_length, std::size_t& measured,
+                                      Progress* progress = nullptr)
 {
   return Lazy_merging<Slicer, Measure, Cylinder>(slicer, measure, std::move(cylinders), face_neighbours, spacing,
-                                                 normalization_length)
-      .run(measured);
+                                                 normalization_length, progress)
+      .run(measured, progress);
 }
 
 }  // namespace internal

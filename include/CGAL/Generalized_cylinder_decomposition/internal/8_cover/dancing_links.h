@@ -34,6 +34,11 @@ struct Cover
   double cost = 0.;
 };
 
+inline bool cheaper_cover(const Cover& a, const Cover& b)
+{
+  return a.cost < b.cost || (a.cost == b.cost && a.sets < b.sets);
+}
+
 class Dancing_links
 {
 public:
@@ -86,9 +91,7 @@ public:
     search(0.);
     proven = !stopped_;
     nodes = nodes_;
-    std::sort(best_.begin(), best_.end(), [](const Cover& a, const Cover& b) {
-      return a.cost < b.cost || (a.cost == b.cost && a.sets < b.sets);
-    });
+    std::sort(best_.begin(), best_.end(), cheaper_cover);
     return best_;
   }
 
