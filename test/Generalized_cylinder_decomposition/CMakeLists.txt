@@ -24,6 +24,8 @@ endif()
 # The manual's table of unusual input: the reader and repair, the decomposition, and the
 # exit code of the decompose_mesh example, when it is built.
 gcd_add_test(test_unusual_input)
+target_compile_definitions(test_unusual_input PRIVATE
+                           GCD_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/test/fuzz/regressions")
 if(TARGET decompose_mesh)
   target_compile_definitions(test_unusual_input PRIVATE GCD_DECOMPOSE_MESH="$<TARGET_FILE:decompose_mesh>")
   add_dependencies(test_unusual_input decompose_mesh)

@@ -19,7 +19,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -300,6 +302,32 @@ TEST(UnusualInput, FuzzerFoundOffFaceIndexThatIsNotAnInteger)
   const Read r = read(fine);
   ASSERT_TRUE(r.ok) << r.report.error;
   EXPECT_EQ(num_faces(r.mesh), 4u);
+}
+
+// Every input the fuzzer found a problem with (test/fuzz/regressions, the format in the
+// first byte as the harness takes it) goes through the reader and, if it reads, a small
+// decomposition: under the sanitizers, with no report. One of them made a profile of a
+// single point, which the measure's resampling read past.
+TEST(UnusualInput, FuzzerRegressionsRunClean)
+{
+  static const char* const formats[] = {"off", "ply", "obj", "stl"};
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(GCD_FUZZ_REGRESSIONS)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(bytes.empty());
+    const std::string path = write_file(entry.path().filename().string() + "." + formats[bytes[0] % 4],
+                                        bytes.substr(1));
+    const Read r = read(path);
+    if (r.ok) {
+      std::map<face_descriptor, std::size_t> part;
+      EXPECT_NO_THROW(CGAL::generalized_cylinder_decomposition<CGAL::Sequential_tag>(
+          r.mesh, boost::make_assoc_property_map(part), CGAL::parameters::number_of_samples(10)))
+          << entry.path();
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 4u);
 }
 
 // -- Coordinates ---------------------------------------------------------------------------

@@ -103,6 +103,8 @@ inline std::pair<std::size_t, double> anchor_on_positive_x(const std::vector<Vec
 // the anchor, an open one at its first point and ends at its last.
 inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, std::size_t count)
 {
+  // a profile of one point (found by the fuzzer) has no segment to walk along
+  if (curve.size() < 2) return std::vector<Vec2>(count, curve.empty() ? Vec2{0., 0.} : curve.front());
   std::vector<Vec2> path;
   if (closed) {
     const auto [segment, t] = anchor_on_positive_x(curve);
