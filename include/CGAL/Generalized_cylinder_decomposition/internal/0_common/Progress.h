@@ -41,7 +41,6 @@ public:
   {
   }
 
-  bool has_callback() const { return bool(callback_); }
   bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
 
   void begin_stage(double from, double to)

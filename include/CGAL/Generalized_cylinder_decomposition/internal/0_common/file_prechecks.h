@@ -59,11 +59,10 @@ inline bool next_off_line(std::istream& in, std::string& line)
   return false;
 }
 
-// true when `token` is an integer in [0, bound)
-inline bool is_index_below(const std::string& token, double bound)
+// true when `token` is an integer in [0, bound), which is then `value`
+inline bool integer_below(const std::string& token, double bound, double& value)
 {
   std::istringstream number(token);
-  double value = 0.;
   char rest = 0;
   return (number >> value) && !(number >> rest) && value >= 0. && value < bound && value == std::floor(value);
 }
@@ -81,9 +80,10 @@ inline bool off_faces_are_integers(std::istream& in, std::size_t vertices, std::
     std::istringstream words(line);
     std::string token;
     words >> token;
-    bool valid = is_index_below(token, double(vertices) + 1.) && std::stod(token) >= 1.;
-    for (std::size_t k = 0, count = valid ? std::size_t(std::stod(token)) : 0; valid && k < count; ++k)
-      valid = (words >> token) && is_index_below(token, double(vertices));
+    double count = 0., index = 0.;
+    bool valid = integer_below(token, double(vertices) + 1., count) && count >= 1.;
+    for (std::size_t k = 0; valid && k < std::size_t(count); ++k)
+      valid = (words >> token) && integer_below(token, double(vertices), index);
     if (!valid) {
       error = "face " + std::to_string(f) + " of the OFF file has a vertex count or index that is not an integer "
               "in range";
