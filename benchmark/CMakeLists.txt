@@ -21,6 +21,17 @@ target_compile_definitions(benchmark_decomposition_stages PRIVATE
                            GCD_DEFAULT_PSB_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/psb")
 target_compile_options(benchmark_decomposition_stages PRIVATE -Wno-maybe-uninitialized)
 
+# The paper's applications (skeleton, approximation) beside CGAL's MCF skeleton and VSA.
+gcd_add_benchmark(benchmark_applications)
+target_compile_definitions(benchmark_applications PRIVATE
+                           GCD_DEFAULT_PSB_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/psb")
+target_compile_options(benchmark_applications PRIVATE -Wno-maybe-uninitialized)
+
+# The applications on one mesh beside their peers, one CSV line (scripts/applications_suite.sh).
+add_executable(applications_suite applications_suite.cpp)
+target_link_libraries(applications_suite PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
+target_compile_options(applications_suite PRIVATE -Wno-maybe-uninitialized)
+
 # The data-set runner (not a Google Benchmark): every model, every method, in child processes.
 add_executable(psb_benchmark psb_benchmark.cpp)
 target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)

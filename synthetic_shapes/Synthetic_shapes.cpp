@@ -507,9 +507,22 @@ Mesh tube(const Point_3& a, const Point_3& b, double radius, std::size_t vertice
 
 Labeled_shape straight_tube(std::size_t vertices_around)
 {
-  return single_part("straight_tube", sweep(circle(0.1), straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)),
-                                            around(vertices_around)));
+  Labeled_shape shape = single_part(
+      "straight_tube", sweep(circle(0.1), straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), around(vertices_around)));
+  shape.part_axes = {{Point_3(0, 0, 0), Point_3(0, 0, 1)}};
+  return shape;
 }
+
+namespace {
+
+std::vector<Point_3> sampled_axis(const Axis_curve& axis, std::size_t segments)
+{
+  std::vector<Point_3> points;
+  for (std::size_t i = 0; i <= segments; ++i) points.push_back(axis.point(double(i) / double(segments)));
+  return points;
+}
+
+}  // namespace
 
 Labeled_shape bent_tube(double bend_angle, std::size_t vertices_around)
 {
@@ -581,6 +594,7 @@ Labeled_shape t_junction()
       "t_junction",
       {tube(Point_3(-0.6, 0, 0), Point_3(0.6, 0, 0), 0.1), tube(Point_3(0, 0, 0), Point_3(0, 0, -0.8), 0.08)},
       {"bar", "stem"});
+  shape.part_axes = {{Point_3(-0.6, 0, 0), Point_3(0.6, 0, 0)}, {Point_3(0, 0, 0), Point_3(0, 0, -0.8)}};
   return shape;
 }
 
@@ -594,41 +608,65 @@ Labeled_shape x_junction()
        tube(Point_3(0, -0.02, 0), Point_3(0, -0.7, 0), 0.09)},
       {"first_tube", "second_tube_left", "second_tube_right"});
   shape.expected_overlapping_parts = 2;
+  shape.part_axes = {{Point_3(-0.7, 0, 0), Point_3(0.7, 0, 0)},
+                     {Point_3(0, 0.02, 0), Point_3(0, 0.7, 0)},
+                     {Point_3(0, -0.02, 0), Point_3(0, -0.7, 0)}};
   return shape;
 }
 
 Labeled_shape y_junction()
 {
-  return union_of_parts("y_junction",
-                        {tube(Point_3(0, 0, -0.8), Point_3(0, 0, 0), 0.1),
-                         tube(Point_3(0, 0, -0.12), Point_3(0.5, 0, 0.5), 0.07),
-                         tube(Point_3(0, 0, -0.12), Point_3(-0.5, 0, 0.5), 0.07)},
-                        {"stem", "right_branch", "left_branch"});
+  Labeled_shape shape = union_of_parts("y_junction",
+                                       {tube(Point_3(0, 0, -0.8), Point_3(0, 0, 0), 0.1),
+                                        tube(Point_3(0, 0, -0.12), Point_3(0.5, 0, 0.5), 0.07),
+                                        tube(Point_3(0, 0, -0.12), Point_3(-0.5, 0, 0.5), 0.07)},
+                                       {"stem", "right_branch", "left_branch"});
+  shape.part_axes = {{Point_3(0, 0, -0.8), Point_3(0, 0, 0)},
+                     {Point_3(0, 0, -0.12), Point_3(0.5, 0, 0.5)},
+                     {Point_3(0, 0, -0.12), Point_3(-0.5, 0, 0.5)}};
+  return shape;
 }
 
 Labeled_shape four_legged_animal()
 {
   std::vector<Mesh> parts;
+  std::vector<std::vector<Point_3>> axes;
   parts.push_back(tube(Point_3(-0.6, 0, 0), Point_3(0.6, 0, 0), 0.18, 48));
+  axes.push_back({Point_3(-0.6, 0, 0), Point_3(0.6, 0, 0)});
   for (double x : {0.4, -0.4})
-    for (double y : {0.09, -0.09}) parts.push_back(tube(Point_3(x, y, 0), Point_3(x, y, -0.7), 0.06, 24));
-  parts.push_back(sweep(circle(0.04),
-                        spline_axis({Point_3(-0.5, 0, 0.05), Point_3(-0.8, 0, 0.15), Point_3(-1.0, 0, 0.35)}),
-                        around(16)));
+    for (double y : {0.09, -0.09}) {
+      parts.push_back(tube(Point_3(x, y, 0), Point_3(x, y, -0.7), 0.06, 24));
+      axes.push_back({Point_3(x, y, 0), Point_3(x, y, -0.7)});
+    }
+  const Axis_curve tail = spline_axis({Point_3(-0.5, 0, 0.05), Point_3(-0.8, 0, 0.15), Point_3(-1.0, 0, 0.35)});
+  parts.push_back(sweep(circle(0.04), tail, around(16)));
+  axes.push_back(sampled_axis(tail, 32));
   parts.push_back(tube(Point_3(0.5, 0, 0.05), Point_3(0.85, 0, 0.5), 0.07, 24));
-  return union_of_parts("four_legged_animal", std::move(parts),
-                        {"body", "front_left_leg", "front_right_leg", "back_left_leg", "back_right_leg",
-                         "tail", "neck"});
+  axes.push_back({Point_3(0.5, 0, 0.05), Point_3(0.85, 0, 0.5)});
+  Labeled_shape shape = union_of_parts("four_legged_animal", std::move(parts),
+                                       {"body", "front_left_leg", "front_right_leg", "back_left_leg",
+                                        "back_right_leg", "tail", "neck"});
+  shape.part_axes = std::move(axes);
+  return shape;
 }
 
 Labeled_shape table()
 {
   std::vector<Mesh> parts;
+  std::vector<std::vector<Point_3>> axes;
   parts.push_back(sweep(rectangle(1.2, 0.8), straight_axis(Point_3(0, 0, 0.7), Point_3(0, 0, 0.76)),
                         around(96)));
+  // the top as a cylinder along its length, its profile the 0.8 x 0.06 rectangle: the
+  // description with the longest axis, which the description length C favours
+  axes.push_back({Point_3(-0.6, 0, 0.73), Point_3(0.6, 0, 0.73)});
   for (double x : {0.5, -0.5})
-    for (double y : {0.3, -0.3}) parts.push_back(tube(Point_3(x, y, 0), Point_3(x, y, 0.73), 0.04, 16));
-  return union_of_parts("table", std::move(parts), {"top", "leg_1", "leg_2", "leg_3", "leg_4"});
+    for (double y : {0.3, -0.3}) {
+      parts.push_back(tube(Point_3(x, y, 0), Point_3(x, y, 0.73), 0.04, 16));
+      axes.push_back({Point_3(x, y, 0), Point_3(x, y, 0.73)});
+    }
+  Labeled_shape shape = union_of_parts("table", std::move(parts), {"top", "leg_1", "leg_2", "leg_3", "leg_4"});
+  shape.part_axes = std::move(axes);
+  return shape;
 }
 
 const std::vector<Catalogue_entry>& catalogue_entries()

@@ -107,6 +107,9 @@ struct Labeled_shape
   /// overlapping cover, see `expected_overlapping_parts`.
   std::size_t expected_parts = 1;
   std::size_t expected_overlapping_parts = 1;
+  /// The axis each part was swept along, as a polyline, in part order; empty for the
+  /// shapes whose parts are not all sweeps.
+  std::vector<std::vector<Point_3>> part_axes;
 
   std::size_t part_of(face_descriptor f) const;
 };

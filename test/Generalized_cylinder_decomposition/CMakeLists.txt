@@ -16,9 +16,12 @@ gcd_add_test(test_local_cylinders)
 gcd_add_test(test_cover_solvers)
 gcd_add_test(test_decomposition)
 gcd_add_test(test_segmentation_metrics)
+gcd_add_test(test_applications)
 if(GCD_SANITIZE)
-  # the decomposition runs on three synthetic shapes under the sanitizers, all fifteen otherwise
+  # the decomposition runs on three synthetic shapes under the sanitizers, all fifteen
+  # otherwise; the skeleton on two junctions, six shapes otherwise
   target_compile_definitions(test_decomposition PRIVATE GCD_REDUCED_SUITE)
+  target_compile_definitions(test_applications PRIVATE GCD_REDUCED_SUITE)
 endif()
 
 # The manual's table of unusual input: the reader and repair, the decomposition, and the

@@ -27,7 +27,9 @@
   CGAL_GCD_PARAMETER(gcd_overlapping_cover_t, overlapping_cover)         \
   CGAL_GCD_PARAMETER(gcd_boundary_refinement_t, boundary_refinement)     \
   CGAL_GCD_PARAMETER(gcd_generalized_cylinders_t, generalized_cylinders) \
-  CGAL_GCD_PARAMETER(gcd_statistics_t, statistics)
+  CGAL_GCD_PARAMETER(gcd_statistics_t, statistics)                       \
+  CGAL_GCD_PARAMETER(gcd_number_of_profiles_t, number_of_profiles)       \
+  CGAL_GCD_PARAMETER(gcd_number_of_control_points_t, number_of_control_points)
 
 namespace CGAL {
 namespace internal_np {
@@ -42,6 +44,8 @@ enum gcd_overlapping_cover_t { gcd_overlapping_cover };
 enum gcd_boundary_refinement_t { gcd_boundary_refinement };
 enum gcd_generalized_cylinders_t { gcd_generalized_cylinders };
 enum gcd_statistics_t { gcd_statistics };
+enum gcd_number_of_profiles_t { gcd_number_of_profiles };
+enum gcd_number_of_control_points_t { gcd_number_of_control_points };
 
 }  // namespace internal_np
 

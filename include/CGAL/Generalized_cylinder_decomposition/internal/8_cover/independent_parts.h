@@ -12,6 +12,7 @@
 // own: a mesh of many components is many small searches, not one search as deep as the
 // number of its parts, which would exhaust the stack and take quadratic time.
 
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Union_find.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/8_cover/dancing_links.h>
 
 #include <algorithm>
@@ -32,32 +33,12 @@ struct Cover_problem_part
   std::vector<double> costs;
 };
 
-class Element_union_find
-{
-public:
-  explicit Element_union_find(std::size_t count) : parent_(count) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t e)
-  {
-    while (parent_[e] != e) e = parent_[e] = parent_[parent_[e]];
-    return e;
-  }
-  void unite(std::size_t a, std::size_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
-private:
-  std::vector<std::size_t> parent_;
-};
-
 // the parts, in the order of their first element; sets without elements belong to none
 inline std::vector<Cover_problem_part> independent_parts(std::size_t element_count,
                                                          const std::vector<std::vector<std::size_t>>& sets,
                                                          const std::vector<double>& costs)
 {
-  Element_union_find groups(element_count);
+  Union_find groups(element_count);
   for (const auto& set : sets)
     for (std::size_t e : set) groups.unite(set.front(), e);
   std::vector<std::size_t> part_of_root(element_count, std::size_t(-1)), local_index(element_count);

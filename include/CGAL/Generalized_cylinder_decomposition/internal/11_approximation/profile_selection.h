@@ -1,0 +1,132 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_11_APPROXIMATION_PROFILE_SELECTION_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_11_APPROXIMATION_PROFILE_SELECTION_H
+
+// Paper section 6, progressive shape approximation: the profile curves of a budget.
+//
+// Each part is cut by dense planes along its axis and every profile rectified in the
+// frame carried along the axis, as the profile variation does, but about its axis point
+// rather than its centroid, so that a profile keeps where it lies around the axis. The
+// profile curves are then chosen over the whole shape at once by the measure's recursive
+// insertion: every part starts with its two end profiles, and while the budget allows,
+// the dense profile farthest (Hausdorff distance) from the interpolation of the two
+// chosen ones around it, in any part, is chosen next. A budget that the parts' ends
+// already exceed gets the ends alone.
+
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/polyline.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/profile_variation.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <queue>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+// A part cut along its axis: dense sections, each in its transported frame.
+struct Sliced_part
+{
+  std::vector<Vec3> axis_points;
+  std::vector<Plane_frame> frames;
+  std::vector<Rectified_curve> curves;  // about the axis point, counterclockwise about the frame's normal
+  std::vector<double> arc_length;
+  bool closed = true;
+  std::vector<std::size_t> chosen;  // the chosen profile curves, sorted, both ends included
+};
+
+// The rectified profiles of `sections` (at least one, all closed or all open), `samples`
+// points each, about their axis points.
+inline Sliced_part rectified_about_axis(const std::vector<Section_points>& sections, std::size_t samples)
+{
+  Sliced_part part;
+  std::vector<Vec3> centroids;
+  for (const Section_points& s : sections) centroids.push_back(polyline_centroid(s.points, s.closed));
+  part.frames = transported_frames(sections, centroids);
+  part.closed = sections.front().closed;
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    std::vector<Vec2> curve;
+    for (const Vec3& p : sections[i].points) curve.push_back(part.frames[i].coordinates(p, sections[i].axis_point));
+    if (part.closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
+    part.curves.push_back({resample(curve, part.closed, samples), part.closed});
+    part.axis_points.push_back(sections[i].axis_point);
+  }
+  part.arc_length = arc_lengths(part.axis_points);
+  return part;
+}
+
+// The position between `first` and `last` of section `i`, by arc length along the axis.
+inline double interpolation_parameter(const Sliced_part& part, std::size_t first, std::size_t last, std::size_t i)
+{
+  const double span = part.arc_length[last] - part.arc_length[first];
+  return span > 0. ? (part.arc_length[i] - part.arc_length[first]) / span : double(i - first) / double(last - first);
+}
+
+struct Worst_profile
+{
+  double error = 0.;
+  std::size_t part = 0, first = 0, last = 0, index = 0;
+  // the largest error first; among equal errors, the first part and interval
+  bool operator<(const Worst_profile& other) const
+  {
+    return std::make_tuple(error, -double(part), -double(first)) <
+           std::make_tuple(other.error, -double(other.part), -double(other.first));
+  }
+};
+
+inline Worst_profile worst_profile_between(const Sliced_part& part, std::size_t part_index, std::size_t first,
+                                           std::size_t last)
+{
+  Worst_profile worst{0., part_index, first, last, first};
+  if (last <= first + 1) return worst;
+  const std::size_t offset = best_cyclic_offset(part.curves[first], part.curves[last]);
+  for (std::size_t i = first + 1; i < last; ++i) {
+    const double lambda = interpolation_parameter(part, first, last, i);
+    const double error =
+        hausdorff_distance(part.curves[i], interpolate(part.curves[first], part.curves[last], offset, lambda));
+    if (error > worst.error) {
+      worst.error = error;
+      worst.index = i;
+    }
+  }
+  return worst;
+}
+
+// Chooses at most `budget` profile curves over all parts (at least their ends); returns
+// how many were chosen.
+inline std::size_t choose_profiles(std::vector<Sliced_part>& parts, std::size_t budget)
+{
+  std::size_t chosen = 0;
+  std::priority_queue<Worst_profile> queue;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    const std::size_t n = parts[p].curves.size();
+    parts[p].chosen = n > 1 ? std::vector<std::size_t>{0, n - 1} : std::vector<std::size_t>{0};
+    chosen += parts[p].chosen.size();
+    if (n > 2) queue.push(worst_profile_between(parts[p], p, 0, n - 1));
+  }
+  while (chosen < budget && !queue.empty()) {
+    const Worst_profile worst = queue.top();
+    queue.pop();
+    if (!(worst.error > 0.)) break;
+    parts[worst.part].chosen.push_back(worst.index);
+    ++chosen;
+    queue.push(worst_profile_between(parts[worst.part], worst.part, worst.first, worst.index));
+    queue.push(worst_profile_between(parts[worst.part], worst.part, worst.index, worst.last));
+  }
+  for (Sliced_part& part : parts) std::sort(part.chosen.begin(), part.chosen.end());
+  return chosen;
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_11_APPROXIMATION_PROFILE_SELECTION_H

@@ -1,0 +1,131 @@
+// Copyright (c) 2026 The Generalized_cylinder_decomposition authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Generalized_cylinder_decomposition authors
+
+#ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_11_APPROXIMATION_SWEPT_SURFACE_H
+#define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_11_APPROXIMATION_SWEPT_SURFACE_H
+
+// The surface of one part of the approximation: at every dense section along the axis, a
+// ring interpolated linearly between the two chosen profile curves around it, matched with
+// the best cyclic offset (the interpolation the measure assumes), placed in that section's
+// frame about its axis point; consecutive rings are joined by triangles. The first and
+// last rings are repeated where the part's own faces end along the axis, so that a part
+// keeps its length. A closed part is closed there by a fan where that end is on the
+// surface (a capped or rounded end); an end inside the shape, where the part meets
+// another, is left open: a fan there would lie across the other part, far from any
+// surface.
+
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/profile_selection.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/profile_variation.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Generalized_cylinder_decomposition {
+namespace internal {
+
+struct Triangle_soup
+{
+  std::vector<Vec3> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+};
+
+// The rings of a part: `simplified[k]` is the curve of chosen profile `part.chosen[k]`.
+inline std::vector<std::vector<Vec3>> interpolated_rings(const Sliced_part& part,
+                                                         const std::vector<Rectified_curve>& simplified)
+{
+  std::vector<std::vector<Vec3>> rings;
+  const auto place = [&](const Rectified_curve& curve, std::size_t section, std::size_t shift) {
+    std::vector<Vec3> ring;
+    const std::size_t n = curve.samples.size();
+    for (std::size_t j = 0; j < n; ++j) {
+      const Vec2& q = curve.samples[(j + shift) % n];
+      ring.push_back(add(part.axis_points[section],
+                         add(scale(part.frames[section].u, q[0]), scale(part.frames[section].v, q[1]))));
+    }
+    rings.push_back(std::move(ring));
+  };
+  if (part.chosen.size() == 1) {
+    place(simplified[0], part.chosen[0], 0);
+    return rings;
+  }
+  std::size_t shift = 0;  // keeps sample j of every ring on one line along the part
+  for (std::size_t k = 0; k + 1 < part.chosen.size(); ++k) {
+    const std::size_t first = part.chosen[k], last = part.chosen[k + 1];
+    const std::size_t offset = best_cyclic_offset(simplified[k], simplified[k + 1]);
+    for (std::size_t i = first; i < last; ++i)
+      place(interpolate(simplified[k], simplified[k + 1], offset, interpolation_parameter(part, first, last, i)), i,
+            shift);
+    shift = (shift + offset) % simplified[k].samples.size();
+  }
+  place(simplified.back(), part.chosen.back(), shift);
+  return rings;
+}
+
+// The ring moved by `distance` along `direction`.
+inline std::vector<Vec3> moved_ring(const std::vector<Vec3>& ring, const Vec3& direction, double distance)
+{
+  std::vector<Vec3> moved;
+  for (const Vec3& p : ring) moved.push_back(add(p, scale(direction, distance)));
+  return moved;
+}
+
+inline Vec3 ring_centre(const std::vector<Vec3>& ring)
+{
+  Vec3 sum{0., 0., 0.};
+  for (const Vec3& p : ring) sum = add(sum, p);
+  return scale(sum, 1. / double(ring.size()));
+}
+
+// Adds the triangles between consecutive rings, counterclockwise rings giving outward
+// triangles, and the fans asked for (`fans[0]` at the first ring, `fans[1]` at the last)
+// that close a closed part.
+inline void add_swept_surface(Triangle_soup& soup, const std::vector<std::vector<Vec3>>& rings, bool closed,
+                              std::array<bool, 2> fans)
+{
+  const std::size_t base = soup.points.size();
+  const std::size_t n = rings.front().size();
+  for (const auto& ring : rings) soup.points.insert(soup.points.end(), ring.begin(), ring.end());
+  const std::size_t columns = closed ? n : n - 1;
+  for (std::size_t r = 0; r + 1 < rings.size(); ++r)
+    for (std::size_t j = 0; j < columns; ++j) {
+      const std::size_t a = base + r * n + j, b = base + r * n + (j + 1) % n;
+      const std::size_t c = a + n, d = b + n;
+      soup.triangles.push_back({a, b, d});
+      soup.triangles.push_back({a, d, c});
+    }
+  if (!closed) return;
+  if (fans[0]) {
+    const std::size_t centre = soup.points.size();
+    soup.points.push_back(ring_centre(rings.front()));
+    for (std::size_t j = 0; j < n; ++j) soup.triangles.push_back({centre, base + (j + 1) % n, base + j});
+  }
+  if (fans[1]) {
+    const std::size_t centre = soup.points.size();
+    soup.points.push_back(ring_centre(rings.back()));
+    const std::size_t last = base + (rings.size() - 1) * n;
+    for (std::size_t j = 0; j < n; ++j) soup.triangles.push_back({centre, last + j, last + (j + 1) % n});
+  }
+}
+
+// Whether the ring's centre is on the surface rather than inside the shape: nearer to it
+// than half the ring's mean radius. `squared_distance_to_surface(p)` is that of point p.
+template <class SquaredDistance>
+bool ring_ends_on_surface(const std::vector<Vec3>& ring, const SquaredDistance& squared_distance_to_surface)
+{
+  const Vec3 centre = ring_centre(ring);
+  double radius = 0.;
+  for (const Vec3& p : ring) radius += norm(sub(p, centre));
+  radius /= double(ring.size());
+  return squared_distance_to_surface(centre) <= 0.25 * radius * radius;
+}
+
+}  // namespace internal
+}  // namespace Generalized_cylinder_decomposition
+}  // namespace CGAL
+
+#endif  // CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_11_APPROXIMATION_SWEPT_SURFACE_H

@@ -1,0 +1,315 @@
+// The paper's applications (section 6): the curve skeleton of a decomposition, the
+// skeleton+profile approximation and its errors.
+
+#include <CGAL/Generalized_cylinder_decomposition/Curve_skeleton.h>
+#include <CGAL/Generalized_cylinder_decomposition/approximate_shape.h>
+#include <CGAL/Generalized_cylinder_decomposition/extract_curve_skeleton.h>
+#include <CGAL/Generalized_cylinder_decomposition/measure_approximation_errors.h>
+#include <CGAL/generalized_cylinder_decomposition.h>
+
+#include <CGAL/Mean_curvature_flow_skeletonization.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/squared_distance_3.h>
+
+#include <boost/graph/connected_components.hpp>
+
+#include <gtest/gtest.h>
+
+#include "Synthetic_shapes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace GCD = CGAL::Generalized_cylinder_decomposition;
+using Synthetic_shapes::Kernel;
+using Synthetic_shapes::Mesh;
+using Synthetic_shapes::Point_3;
+using Cylinder = GCD::Generalized_cylinder<Mesh, Kernel>;
+using Skeleton = GCD::Curve_skeleton<Mesh, Point_3>;
+
+namespace {
+
+struct Decomposed
+{
+  Mesh mesh;
+  std::vector<Cylinder> cylinders;
+};
+
+Decomposed decomposed(Mesh mesh, std::size_t samples = 500)
+{
+  Decomposed result{std::move(mesh), {}};
+  auto part = result.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:decomposed", 0).first;
+  CGAL::generalized_cylinder_decomposition(
+      result.mesh, part,
+      CGAL::parameters::generalized_cylinders(std::back_inserter(result.cylinders)).number_of_samples(samples));
+  return result;
+}
+
+Skeleton skeleton_of(const Decomposed& d)
+{
+  Skeleton skeleton;
+  CGAL::extract_curve_skeleton(d.mesh, d.mesh.property_map<Mesh::Face_index, std::size_t>("f:decomposed").first,
+                               d.cylinders, skeleton);
+  return skeleton;
+}
+
+double diagonal_of(const Mesh& mesh)
+{
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                   CGAL::square(box.zmax() - box.zmin()));
+}
+
+double distance_to_polyline(const Point_3& p, const std::vector<Point_3>& polyline)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i)
+    best = std::min(best, std::sqrt(CGAL::squared_distance(p, Kernel::Segment_3(polyline[i], polyline[i + 1]))));
+  return best;
+}
+
+// the arc length along `polyline` of the point of it nearest to `p`
+double arc_length_of_nearest(const Point_3& p, const std::vector<Point_3>& polyline)
+{
+  double best = std::numeric_limits<double>::infinity(), at = 0., walked = 0.;
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i) {
+    const Kernel::Vector_3 ab = polyline[i + 1] - polyline[i];
+    const double length = std::sqrt(ab.squared_length());
+    const double t = std::clamp((p - polyline[i]) * ab / ab.squared_length(), 0., 1.);
+    const double d = std::sqrt(CGAL::squared_distance(p, polyline[i] + t * ab));
+    if (d < best) {
+      best = d;
+      at = walked + t * length;
+    }
+    walked += length;
+  }
+  return at;
+}
+
+double polyline_length(const std::vector<Point_3>& polyline)
+{
+  double length = 0.;
+  for (std::size_t i = 0; i + 1 < polyline.size(); ++i) length += std::sqrt(CGAL::squared_distance(polyline[i], polyline[i + 1]));
+  return length;
+}
+
+std::size_t skeleton_components(const Skeleton& skeleton)
+{
+  std::vector<std::size_t> component(num_vertices(skeleton));
+  return num_vertices(skeleton) == 0 ? 0 : boost::connected_components(skeleton, component.data());
+}
+
+std::size_t mesh_components(const Mesh& mesh)
+{
+  std::vector<std::size_t> component(num_faces(mesh));
+  return CGAL::Polygon_mesh_processing::connected_components(
+      mesh, CGAL::make_property_map(component));
+}
+
+// The fraction of the length of `axis` that the skeleton edges lying within `tolerance` of
+// it cover, by the arc lengths their ends project to.
+double covered_fraction(const Skeleton& skeleton, const std::vector<Point_3>& axis, double tolerance)
+{
+  std::vector<std::pair<double, double>> intervals;
+  for (auto [e, end] = edges(skeleton); e != end; ++e) {
+    const Point_3& a = skeleton[source(*e, skeleton)].point;
+    const Point_3& b = skeleton[target(*e, skeleton)].point;
+    if (distance_to_polyline(a, axis) > tolerance || distance_to_polyline(b, axis) > tolerance) continue;
+    const double s = arc_length_of_nearest(a, axis), t = arc_length_of_nearest(b, axis);
+    intervals.emplace_back(std::min(s, t), std::max(s, t));
+  }
+  std::sort(intervals.begin(), intervals.end());
+  double covered = 0., reach = -1.;
+  for (const auto& [s, t] : intervals) {
+    if (t <= reach) continue;
+    covered += t - std::max(s, reach);
+    reach = t;
+  }
+  return covered / polyline_length(axis);
+}
+
+}  // namespace
+
+// Section 6: one branch along every part's axis, each within 1% of the diagonal of the
+// axis the part was swept along, joined where the parts meet into one skeleton per
+// connected component of the mesh.
+class SkeletonOfJunctions : public ::testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(SkeletonOfJunctions, FollowsEveryPartAxisAndJoinsThem)
+{
+  Synthetic_shapes::Labeled_shape shape;
+  for (const auto& entry : Synthetic_shapes::catalogue_entries())
+    if (entry.name == GetParam()) shape = entry.make();
+  ASSERT_FALSE(shape.part_axes.empty());
+  const Decomposed d = decomposed(shape.mesh);
+  ASSERT_EQ(d.cylinders.size(), shape.expected_parts);
+  const Skeleton skeleton = skeleton_of(d);
+  const double tolerance = 0.01 * diagonal_of(d.mesh);
+
+  EXPECT_EQ(skeleton_components(skeleton), mesh_components(d.mesh));
+  for (auto v : CGAL::make_range(vertices(skeleton))) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& axis : shape.part_axes) nearest = std::min(nearest, distance_to_polyline(skeleton[v].point, axis));
+    EXPECT_LE(nearest, tolerance) << "skeleton vertex " << skeleton[v].point << " is on no part's axis";
+  }
+  for (std::size_t p = 0; p < shape.part_axes.size(); ++p)
+    EXPECT_GE(covered_fraction(skeleton, shape.part_axes[p], tolerance), 0.6)
+        << shape.part_names[p] << ": too little of its axis has a skeleton branch along it";
+}
+
+#ifdef GCD_REDUCED_SUITE  // under the sanitizers
+INSTANTIATE_TEST_SUITE_P(Catalogue, SkeletonOfJunctions, ::testing::Values("t_junction", "y_junction"));
+#else
+// Not four_legged_animal: its decomposition describes the body by a vertical axis (its
+// horizontal slices, which the legs do not disturb) rather than by its length, so no
+// skeleton of that decomposition follows the body's true axis; a quality issue of the
+// decomposition (issue 13), not of the skeleton.
+INSTANTIATE_TEST_SUITE_P(Catalogue, SkeletonOfJunctions,
+                         ::testing::Values("straight_tube", "t_junction", "x_junction", "y_junction", "table"));
+#endif
+
+TEST(Skeleton, ListsEveryMeshVertexOnceByASkeletonVertexOfItsPart)
+{
+  const Decomposed d = decomposed(Synthetic_shapes::t_junction().mesh);
+  const Skeleton skeleton = skeleton_of(d);
+  std::set<Mesh::Vertex_index> listed;
+  std::size_t count = 0;
+  for (auto v : CGAL::make_range(vertices(skeleton))) {
+    listed.insert(skeleton[v].vertices.begin(), skeleton[v].vertices.end());
+    count += skeleton[v].vertices.size();
+  }
+  EXPECT_EQ(count, num_vertices(d.mesh));
+  EXPECT_EQ(listed.size(), num_vertices(d.mesh));
+}
+
+TEST(Skeleton, FillsTheMeanCurvatureFlowSkeletonTypeAlike)
+{
+  const Decomposed d = decomposed(Synthetic_shapes::t_junction().mesh);
+  CGAL::Mean_curvature_flow_skeletonization<Mesh>::Skeleton mcf_type;
+  CGAL::extract_curve_skeleton(d.mesh, d.mesh.property_map<Mesh::Face_index, std::size_t>("f:decomposed").first,
+                               d.cylinders, mcf_type);
+  const Skeleton ours = skeleton_of(d);
+  ASSERT_EQ(num_vertices(mcf_type), num_vertices(ours));
+  ASSERT_EQ(num_edges(mcf_type), num_edges(ours));
+  for (std::size_t v = 0; v < num_vertices(ours); ++v) EXPECT_EQ(mcf_type[v].point, ours[v].point);
+}
+
+TEST(Skeleton, HasOneComponentPerMeshComponentOnOpenAndSeparateParts)
+{
+  namespace S = Synthetic_shapes;
+  Mesh two = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)));
+  Mesh other = S::sweep(S::circle(0.1), S::straight_axis(Point_3(1, 0, 0), Point_3(1, 0, 1)));
+  CGAL::copy_face_graph(other, two);
+  S::Sweep_options open;
+  open.capped = false;
+  const Mesh open_tube = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
+  for (const Mesh& mesh : {two, open_tube}) {
+    // fewer samples: an open tube is one of the slow cases of the merging (issue 16)
+    const Decomposed d = decomposed(mesh, 100);
+    const Skeleton skeleton = skeleton_of(d);
+    EXPECT_EQ(skeleton_components(skeleton), mesh_components(d.mesh));
+    EXPECT_GT(num_edges(skeleton), 0u);
+  }
+}
+
+TEST(SkeletonBranches, SplitsAtJunctionsAndKeepsCycles)
+{
+  Skeleton star;  // three arms of two edges each, and a separate triangle
+  for (int i = 0; i < 10; ++i) add_vertex(star);
+  for (auto [a, b] : std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {0, 3}, {3, 4}, {0, 5}, {5, 6}, {7, 8}, {8, 9}, {9, 7}})
+    add_edge(a, b, star);
+  const auto branches = GCD::skeleton_branches(star);
+  ASSERT_EQ(branches.size(), 4u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(branches[i].size(), 3u);
+    EXPECT_EQ(branches[i].front(), 0u);
+  }
+  EXPECT_EQ(branches[3].size(), 4u);
+  EXPECT_EQ(branches[3].front(), branches[3].back());
+}
+
+TEST(Approximation, OfAStraightTubeIsWithinATenthOfAPercent)
+{
+  const Decomposed d = decomposed(Synthetic_shapes::straight_tube().mesh);
+  Mesh approximation;
+  const GCD::Approximation_counts counts = CGAL::approximate_shape(
+      d.mesh, d.cylinders, approximation, CGAL::parameters::number_of_profiles(2).number_of_control_points(64));
+  EXPECT_EQ(counts.cylinders, 1u);
+  EXPECT_EQ(counts.profiles, 2u);
+  EXPECT_EQ(counts.control_points, 64u);
+  EXPECT_TRUE(CGAL::is_closed(approximation));
+  const GCD::Approximation_errors errors = CGAL::measure_approximation_errors(d.mesh, approximation);
+  EXPECT_LT(errors.hausdorff, 0.1);
+  EXPECT_LT(errors.mean_original_to_approximation, errors.hausdorff);
+  EXPECT_LT(errors.mean_approximation_to_original, errors.hausdorff);
+}
+
+TEST(Approximation, ErrorsFallAsTheBudgetGrows)
+{
+  for (const auto& shape : {Synthetic_shapes::vase(), Synthetic_shapes::bent_tube(CGAL_PI / 2.)}) {
+    const Decomposed d = decomposed(shape.mesh);
+    double previous = std::numeric_limits<double>::infinity();
+    // both budgets grow, as in the paper's Figure 22
+    for (const auto& [profiles, control_points] :
+         std::vector<std::pair<std::size_t, std::size_t>>{{3, 30}, {6, 120}, {12, 360}, {24, 960}}) {
+      Mesh approximation;
+      const auto counts = CGAL::approximate_shape(
+          d.mesh, d.cylinders, approximation,
+          CGAL::parameters::number_of_profiles(profiles).number_of_control_points(control_points));
+      EXPECT_LE(counts.profiles, profiles);
+      EXPECT_LE(counts.control_points, control_points);
+      const double mean = CGAL::measure_approximation_errors(d.mesh, approximation).mean_original_to_approximation;
+      EXPECT_LT(mean, previous) << shape.name << " at " << profiles << " profiles";
+      previous = mean;
+    }
+  }
+}
+
+TEST(Approximation, KeepsEveryPartOfAJunctionAndItsMinimumBudget)
+{
+  const Decomposed d = decomposed(Synthetic_shapes::y_junction().mesh);
+  Mesh approximation;
+  const auto counts = CGAL::approximate_shape(d.mesh, d.cylinders, approximation,
+                                              CGAL::parameters::number_of_profiles(1).number_of_control_points(1));
+  EXPECT_EQ(counts.cylinders, 3u);
+  EXPECT_EQ(counts.parts_left_out, 0u);
+  EXPECT_EQ(counts.profiles, 6u);          // the two end profiles of each part
+  EXPECT_EQ(counts.control_points, 18u);   // three control points on each closed profile
+  EXPECT_EQ(mesh_components(approximation), 3u);
+}
+
+TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)
+{
+  namespace S = Synthetic_shapes;
+  const Mesh tube = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)));
+  const GCD::Approximation_errors same = CGAL::measure_approximation_errors(tube, tube);
+  EXPECT_NEAR(same.hausdorff, 0., 1e-3);
+  const GCD::Approximation_errors again = CGAL::measure_approximation_errors(tube, tube);
+  EXPECT_EQ(same.mean_original_to_approximation, again.mean_original_to_approximation);
+  EXPECT_NEAR(same.mean_original_to_approximation, 0., 1e-6);
+  EXPECT_NEAR(same.mean_approximation_to_original, 0., 1e-6);
+
+  S::Sweep_options open;
+  open.capped = false;
+  const Mesh inner = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
+  const Mesh outer = S::sweep(S::circle(0.105), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
+  const GCD::Approximation_errors wider = CGAL::measure_approximation_errors(inner, outer);
+  // the same seed, the same sample points (CGAL 5.5 draws some from its default generator)
+  const GCD::Approximation_errors wider_again = CGAL::measure_approximation_errors(inner, outer);
+  EXPECT_EQ(wider.mean_original_to_approximation, wider_again.mean_original_to_approximation);
+  EXPECT_EQ(wider.mean_approximation_to_original, wider_again.mean_approximation_to_original);
+  const double offset = 100. * 0.005 / diagonal_of(inner);  // in percent of the diagonal
+  EXPECT_NEAR(wider.hausdorff, offset, 0.05 * offset);
+  EXPECT_NEAR(wider.mean_original_to_approximation, offset, 0.05 * offset);
+  EXPECT_NEAR(wider.mean_approximation_to_original, offset, 0.05 * offset);
+}
