@@ -64,7 +64,8 @@ def skeleton_section(rows):
         f"| mean centredness (1 = in the middle) | {mean('skeleton_centredness', done):.3f} | {mean('mcf_centredness', mcf_ok):.3f} |",
         "",
         "Centredness: for each skeleton vertex, its distance to the surface over the mean distance",
-        "to the mesh vertices it stands for, averaged over the mesh vertices.",
+        "to the mesh vertices it stands for, averaged over the mesh vertices. Each model runs in a",
+        "fresh process, ours and the peer one after the other in it, so under the same load.",
         "",
     ]
     return lines
