@@ -37,6 +37,9 @@ using Skeleton = GCD::Curve_skeleton<Mesh, Point_3>;
 
 namespace {
 
+// points per surface for the mean distances: fewer than the default, for the sanitizers' sake
+constexpr std::size_t error_samples = 20000;
+
 struct Decomposed
 {
   Mesh mesh;
@@ -248,7 +251,7 @@ TEST(Approximation, OfAStraightTubeIsWithinATenthOfAPercent)
   EXPECT_EQ(counts.profiles, 2u);
   EXPECT_EQ(counts.control_points, 64u);
   EXPECT_TRUE(CGAL::is_closed(approximation));
-  const GCD::Approximation_errors errors = CGAL::measure_approximation_errors(d.mesh, approximation);
+  const GCD::Approximation_errors errors = CGAL::measure_approximation_errors(d.mesh, approximation, error_samples);
   EXPECT_LT(errors.hausdorff, 0.1);
   EXPECT_LT(errors.mean_original_to_approximation, errors.hausdorff);
   EXPECT_LT(errors.mean_approximation_to_original, errors.hausdorff);
@@ -268,7 +271,7 @@ TEST(Approximation, ErrorsFallAsTheBudgetGrows)
           CGAL::parameters::number_of_profiles(profiles).number_of_control_points(control_points));
       EXPECT_LE(counts.profiles, profiles);
       EXPECT_LE(counts.control_points, control_points);
-      const double mean = CGAL::measure_approximation_errors(d.mesh, approximation).mean_original_to_approximation;
+      const double mean = CGAL::measure_approximation_errors(d.mesh, approximation, error_samples).mean_original_to_approximation;
       EXPECT_LT(mean, previous) << shape.name << " at " << profiles << " profiles";
       previous = mean;
     }
@@ -292,9 +295,9 @@ TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTi
 {
   namespace S = Synthetic_shapes;
   const Mesh tube = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)));
-  const GCD::Approximation_errors same = CGAL::measure_approximation_errors(tube, tube);
+  const GCD::Approximation_errors same = CGAL::measure_approximation_errors(tube, tube, error_samples);
   EXPECT_NEAR(same.hausdorff, 0., 1e-3);
-  const GCD::Approximation_errors again = CGAL::measure_approximation_errors(tube, tube);
+  const GCD::Approximation_errors again = CGAL::measure_approximation_errors(tube, tube, error_samples);
   EXPECT_EQ(same.mean_original_to_approximation, again.mean_original_to_approximation);
   EXPECT_NEAR(same.mean_original_to_approximation, 0., 1e-6);
   EXPECT_NEAR(same.mean_approximation_to_original, 0., 1e-6);
@@ -303,9 +306,9 @@ TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTi
   open.capped = false;
   const Mesh inner = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
   const Mesh outer = S::sweep(S::circle(0.105), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
-  const GCD::Approximation_errors wider = CGAL::measure_approximation_errors(inner, outer);
+  const GCD::Approximation_errors wider = CGAL::measure_approximation_errors(inner, outer, error_samples);
   // the same seed, the same sample points (CGAL 5.5 draws some from its default generator)
-  const GCD::Approximation_errors wider_again = CGAL::measure_approximation_errors(inner, outer);
+  const GCD::Approximation_errors wider_again = CGAL::measure_approximation_errors(inner, outer, error_samples);
   EXPECT_EQ(wider.mean_original_to_approximation, wider_again.mean_original_to_approximation);
   EXPECT_EQ(wider.mean_approximation_to_original, wider_again.mean_approximation_to_original);
   const double offset = 100. * 0.005 / diagonal_of(inner);  // in percent of the diagonal
