@@ -16,6 +16,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/Set_cover_result.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Progress.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Stage_clock.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/bounding_box_diagonal.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/polyline.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/3_sampling/surface_samples.h>
@@ -183,7 +184,7 @@ public:
       slicer_(tm, vpm_, parameters::choose_parameter<Geom_traits>(parameters::get_parameter(np, internal_np::geom_traits)))
   {
     if (faces(tm).empty()) throw Invalid_input("generalized_cylinder_decomposition: the mesh has no face; nothing to decompose");
-    normalization_length_ = bounding_box_diagonal();
+    normalization_length_ = internal::bounding_box_diagonal(tm_, vpm_);
     if (!(normalization_length_ > 0.))
       throw Invalid_input("generalized_cylinder_decomposition: the mesh has no extent (all its vertices are at "
                           "one point); nothing to decompose");
@@ -488,21 +489,6 @@ private:
       throw Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range: number_of_samples "
                           "must be at least 1 and cylindricity_threshold positive");
     return p;
-  }
-
-  double bounding_box_diagonal() const
-  {
-    internal::Vec3 low{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                       std::numeric_limits<double>::infinity()};
-    internal::Vec3 high = internal::scale(low, -1.);
-    for (auto v : vertices(tm_)) {
-      const internal::Vec3 p = internal::to_array(get(vpm_, v));
-      for (int k = 0; k < 3; ++k) {
-        low[k] = std::min(low[k], p[k]);
-        high[k] = std::max(high[k], p[k]);
-      }
-    }
-    return internal::norm(internal::sub(high, low));
   }
 
   // the faces by index, their neighbours, areas and centroids

@@ -9,10 +9,10 @@
 // The length the package's parameters are in units of: the diagonal of the bounding box
 // of a mesh's vertices (not finite when a coordinate is not).
 
-#include <CGAL/Bbox_3.h>
-#include <CGAL/number_utils.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
-#include <cmath>
+#include <algorithm>
+#include <limits>
 
 namespace CGAL {
 namespace Generalized_cylinder_decomposition {
@@ -21,10 +21,17 @@ namespace internal {
 template <class TriangleMesh, class VertexPointMap>
 double bounding_box_diagonal(const TriangleMesh& tm, const VertexPointMap& vpm)
 {
-  Bbox_3 box;
-  for (auto v : vertices(tm)) box += get(vpm, v).bbox();
-  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                   CGAL::square(box.zmax() - box.zmin()));
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  Vec3 low{infinity, infinity, infinity};
+  Vec3 high = scale(low, -1.);
+  for (auto v : vertices(tm)) {
+    const Vec3 p = to_array(get(vpm, v));
+    for (int k = 0; k < 3; ++k) {
+      low[k] = std::min(low[k], p[k]);
+      high[k] = std::max(high[k], p[k]);
+    }
+  }
+  return norm(sub(high, low));
 }
 
 }  // namespace internal
