@@ -54,8 +54,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 if(GCD_SANITIZE)
+  # -g1: line tables only, enough for the sanitizers' stack traces. Full debug information
+  # of CGAL's templates takes longer to compile and link: test_synthetic_shapes.cpp took
+  # 51 s and 53 s with -g, 39 s and 42 s with -g1, its object 24 MB against 11 MB.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
   # With sanitizers, GCC 12 reports maybe-uninitialized values inside CGAL's own headers
   # (Epic_converter); the sanitizers themselves check what this warning guesses at.

@@ -1,13 +1,17 @@
 // The data-set runner of the Princeton Segmentation Benchmark.
 //
 //   psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]
+//                 [--samples N] [--boundary-refinement on|off]
 //
-// (`psb_benchmark --segment METHOD OFF SEG` is what each child process runs.)
+// (`psb_benchmark --segment METHOD OFF SEG SAMPLES REFINEMENT` is what each child process
+// runs.) `--samples` and `--boundary-refinement` set the decomposition's named parameters
+// `number_of_samples` and `boundary_refinement` (for trade-offs and ablations); by
+// default, the package's defaults.
 // ROOT is laid out as ../shared/data/psb: off/<id>.off and seg/<id>/<id>_<k>.seg. Each
 // model is segmented by each method in a fresh process (so that its peak memory is its
 // own, its result does not depend on what ran before it, and a crash or hang of one
 // model does not stop the run; 900 s each at most):
-// - gcd: CGAL::generalized_cylinder_decomposition() at the paper's defaults;
+// - gcd: CGAL::generalized_cylinder_decomposition() at the package's defaults;
 // - sdf: CGAL's segmentation_via_sdf_values (shape diameter function), its defaults;
 // - mcf: a skeleton-driven segmentation: a segment per branch and per junction of CGAL's
 //   mean curvature flow skeleton (see skeleton_branch_segmentation). On the 38 models of
@@ -56,11 +60,25 @@ using face_descriptor = Mesh::Face_index;
 
 namespace {
 
+// The decomposition's named parameters a run may set; 0 samples is the package's default.
+struct Gcd_settings
+{
+  std::size_t samples = 0;
+  bool boundary_refinement = true;
+};
+
+bool on_or_off(const std::string& value)
+{
+  if (value != "on" && value != "off") throw std::invalid_argument("expected on or off, not " + value);
+  return value == "on";
+}
+
 struct Options
 {
   fs::path data, out;
   std::vector<std::size_t> ids;
   std::vector<std::string> methods{"gcd", "sdf", "mcf"};
+  Gcd_settings gcd;
 };
 
 std::vector<std::string> split(const std::string& text)
@@ -81,10 +99,13 @@ Options parse(int argc, char** argv)
     else if (key == "--out") o.out = value;
     else if (key == "--ids") for (const auto& id : split(value)) o.ids.push_back(std::stoul(id));
     else if (key == "--methods") o.methods = split(value);
+    else if (key == "--samples") o.gcd.samples = std::stoul(value);
+    else if (key == "--boundary-refinement") o.gcd.boundary_refinement = on_or_off(value);
     else throw std::invalid_argument("unknown option " + key);
   }
   if (o.data.empty() || o.out.empty())
-    throw std::invalid_argument("usage: psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]");
+    throw std::invalid_argument("usage: psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf] "
+                                "[--samples N] [--boundary-refinement on|off]");
   for (const auto& m : o.methods)
     if (m != "gcd" && m != "sdf" && m != "mcf") throw std::invalid_argument("unknown method " + m);
   if (o.ids.empty())
@@ -159,12 +180,15 @@ void skeleton_branch_segmentation(const Mesh& mesh, SegmentMap map)
 // zero for the peers.
 using Stage_seconds = std::array<double, 7>;
 
-std::vector<std::size_t> segment(const std::string& method, Mesh& mesh, Stage_seconds& stages)
+std::vector<std::size_t> segment(const std::string& method, const Gcd_settings& gcd, Mesh& mesh,
+                                 Stage_seconds& stages)
 {
   auto map = mesh.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
   if (method == "gcd") {
     CGAL::Generalized_cylinder_decomposition::Decomposition_statistics statistics;
-    CGAL::generalized_cylinder_decomposition(mesh, map, CGAL::parameters::statistics(&statistics));
+    const auto np = CGAL::parameters::statistics(&statistics).boundary_refinement(gcd.boundary_refinement);
+    if (gcd.samples == 0) CGAL::generalized_cylinder_decomposition(mesh, map, np);
+    else CGAL::generalized_cylinder_decomposition(mesh, map, np.number_of_samples(gcd.samples));
     stages = {statistics.sampling_seconds,       statistics.local_cylinder_seconds, statistics.merging_seconds,
               statistics.building_block_seconds, statistics.candidate_seconds,      statistics.cover_seconds,
               statistics.boundary_seconds};
@@ -192,7 +216,7 @@ struct Run
 // (they stay in argv, and the OFF reader is given a stream): CGAL's mean curvature flow
 // skeleton gives other skeletons of a model when only the allocations before it differ
 // (model 1's labels changed with the length of the output folder's name).
-int segment_in_this_process(const char* method, const char* off, const char* seg)
+int segment_in_this_process(const char* method, const char* off, const char* seg, const Gcd_settings& gcd)
 {
   Mesh mesh;
   std::ifstream in(off);
@@ -200,7 +224,7 @@ int segment_in_this_process(const char* method, const char* off, const char* seg
   in.close();
   const auto start = std::chrono::steady_clock::now();
   Stage_seconds stages{};
-  const std::vector<std::size_t> labels = segment(method, mesh, stages);
+  const std::vector<std::size_t> labels = segment(method, gcd, mesh, stages);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ofstream out(seg);
   for (std::size_t l : labels) out << l << "\n";
@@ -216,13 +240,14 @@ int segment_in_this_process(const char* method, const char* off, const char* seg
 // method inherits the runner's heap (in a forked child, the MCF peer's labels of a model
 // changed with the models read and scored before it). The parent takes the child's peak
 // resident memory from wait4.
-Run run_in_child(const std::string& method, const fs::path& off, const fs::path& seg)
+Run run_in_child(const std::string& method, const Gcd_settings& gcd, const fs::path& off, const fs::path& seg)
 {
+  const std::string samples = std::to_string(gcd.samples), refinement = gcd.boundary_refinement ? "on" : "off";
   const pid_t pid = fork();
   if (pid == 0) {
     alarm(900);  // kept across exec
     execl("/proc/self/exe", "psb_benchmark", "--segment", method.c_str(), off.c_str(), seg.c_str(),
-          static_cast<char*>(nullptr));
+          samples.c_str(), refinement.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
   Run run;
@@ -413,7 +438,7 @@ void run_model(const Options& options, std::size_t id, std::ofstream& per_model,
     fs::create_directories(options.out / method);
     const fs::path seg = options.out / method / (std::to_string(id) + ".seg");
     result.method = method;
-    result.run = run_in_child(method, off, seg);
+    result.run = run_in_child(method, options.gcd, off, seg);
     const SM::Labels labels = result.run.ok ? read_labels(seg) : SM::Labels();
     result.scored = result.run.ok && labels.size() == result.faces;
     result.scores = result.scored ? score(indexed_mesh, area, labels, humans) : Scores();
@@ -446,7 +471,9 @@ void write_summaries(const fs::path& out, const Sums_by_group& sums)
 
 int main(int argc, char** argv)
 {
-  if (argc == 5 && std::string(argv[1]) == "--segment") return segment_in_this_process(argv[2], argv[3], argv[4]);
+  if (argc == 7 && std::string(argv[1]) == "--segment")
+    return segment_in_this_process(argv[2], argv[3], argv[4],
+                                   Gcd_settings{std::stoul(argv[5]), on_or_off(argv[6])});
   Options options;
   try {
     options = parse(argc, argv);

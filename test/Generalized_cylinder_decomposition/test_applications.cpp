@@ -257,6 +257,10 @@ TEST(Approximation, OfAStraightTubeIsWithinATenthOfAPercent)
   EXPECT_LT(errors.mean_approximation_to_original, errors.hausdorff);
 }
 
+// A figure of quality, left to the optimized build: the sanitizers' build runs the same
+// code (approximate_shape, measure_approximation_errors) in the tests around it, and this
+// one alone took 76 s there.
+#ifndef GCD_REDUCED_SUITE
 TEST(Approximation, ErrorsFallAsTheBudgetGrows)
 {
   for (const auto& shape : {Synthetic_shapes::vase(), Synthetic_shapes::bent_tube(CGAL_PI / 2.)}) {
@@ -277,6 +281,7 @@ TEST(Approximation, ErrorsFallAsTheBudgetGrows)
     }
   }
 }
+#endif
 
 TEST(Approximation, KeepsEveryPartOfAJunctionAndItsMinimumBudget)
 {

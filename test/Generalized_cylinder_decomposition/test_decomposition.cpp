@@ -93,9 +93,36 @@ const Synthetic_shapes::Labeled_shape& shape_named(const std::string& name)
   throw std::invalid_argument("no synthetic shape " + name);
 }
 
+// The free function's contract on one decomposition: every face in exactly one part,
+// ids 0 .. n - 1, one cylinder per part listing its faces, measured parts well formed.
+void expect_every_face_in_one_part(const Synthetic_shapes::Labeled_shape& shape, const Decomposed& d)
+{
+  ASSERT_EQ(d.labels.size(), num_faces(shape.mesh));
+  std::set<std::size_t> used(d.labels.begin(), d.labels.end());
+  EXPECT_EQ(used.size(), d.parts) << shape.name;
+  EXPECT_EQ(*used.rbegin() + 1, d.parts) << shape.name;
+  ASSERT_EQ(d.cylinders.size(), d.parts);
+  std::size_t faces_in_parts = 0;
+  for (std::size_t i = 0; i < d.parts; ++i) {
+    EXPECT_EQ(d.cylinders[i].part, i);
+    faces_in_parts += d.cylinders[i].faces.size();
+    for (face_descriptor f : d.cylinders[i].faces) EXPECT_EQ(d.labels[std::size_t(f)], i);
+    if (d.cylinders[i].is_measured) {
+      EXPECT_GE(d.cylinders[i].axis.size(), 2u);
+      EXPECT_GE(d.cylinders[i].control_sections.size(), 2u);
+      EXPECT_EQ(d.cylinders[i].control_sections.size(), d.cylinders[i].control_profiles.size());
+      EXPECT_NEAR(d.cylinders[i].cylindricity,
+                  d.cylinders[i].straightness + d.cylinders[i].profile_variation, 1e-12);
+    }
+  }
+  EXPECT_EQ(faces_in_parts, num_faces(shape.mesh)) << shape.name;
+  EXPECT_EQ(d.statistics.parts, d.parts);
+  EXPECT_TRUE(d.statistics.proven_optimal) << shape.name;
+}
+
 }  // namespace
 
-TEST(Decomposition, SyntheticShapesGetTheirPartCounts)
+TEST(Decomposition, SyntheticShapesGetTheirPartCountsWithEveryFaceInOnePart)
 {
   std::size_t exact = 0;
   double error_sum = 0.;
@@ -103,6 +130,7 @@ TEST(Decomposition, SyntheticShapesGetTheirPartCounts)
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& shape : shapes()) {
     const Decomposed d = decompose(shape.mesh);
+    expect_every_face_in_one_part(shape, d);
     const double error = Segmentation_metrics::rand_index_error(d.labels, ground_truth(shape));
     exact += d.parts == shape.expected_parts ? 1 : 0;
     error_sum += error;
@@ -165,10 +193,13 @@ TEST(Decomposition, ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
   }
 }
 
+// A figure of quality, left to the optimized build: every decomposition of the
+// sanitizers' build refines its boundaries, and this test, which decomposes every
+// junction shape twice, took 125 s there.
+#ifndef GCD_REDUCED_SUITE
 // The refinement moves the cuts to the creases where parts meet, which is where the
 // ground truth of the shapes with junctions puts them: the mean 1 - Rand index over all
-// of them (the whole catalogue's, in every build: on some alone, as the sanitizers'
-// reduced suite has, it is not better) must not be worse than with the boundaries of the
+// of them (the whole catalogue's: on t and y alone it is not better) must not be worse than with the boundaries of the
 // blocks, nor the part counts change.
 TEST(Decomposition, RefinedBoundariesFitTheGroundTruthAtLeastAsWell)
 {
@@ -190,34 +221,7 @@ TEST(Decomposition, RefinedBoundariesFitTheGroundTruthAtLeastAsWell)
   ASSERT_GT(count, 0u);
   EXPECT_LE(refined_sum / double(count), blocks_sum / double(count));
 }
-
-TEST(Decomposition, EveryFaceHasAPartAndIdsAreConsecutive)
-{
-  for (const auto& shape : shapes()) {
-    const Decomposed d = decompose(shape.mesh);
-    ASSERT_EQ(d.labels.size(), num_faces(shape.mesh));
-    std::set<std::size_t> used(d.labels.begin(), d.labels.end());
-    EXPECT_EQ(used.size(), d.parts) << shape.name;
-    EXPECT_EQ(*used.rbegin() + 1, d.parts) << shape.name;
-    ASSERT_EQ(d.cylinders.size(), d.parts);
-    std::size_t faces_in_parts = 0;
-    for (std::size_t i = 0; i < d.parts; ++i) {
-      EXPECT_EQ(d.cylinders[i].part, i);
-      faces_in_parts += d.cylinders[i].faces.size();
-      for (face_descriptor f : d.cylinders[i].faces) EXPECT_EQ(d.labels[std::size_t(f)], i);
-      if (d.cylinders[i].is_measured) {
-        EXPECT_GE(d.cylinders[i].axis.size(), 2u);
-        EXPECT_GE(d.cylinders[i].control_sections.size(), 2u);
-        EXPECT_EQ(d.cylinders[i].control_sections.size(), d.cylinders[i].control_profiles.size());
-        EXPECT_NEAR(d.cylinders[i].cylindricity,
-                    d.cylinders[i].straightness + d.cylinders[i].profile_variation, 1e-12);
-      }
-    }
-    EXPECT_EQ(faces_in_parts, num_faces(shape.mesh)) << shape.name;
-    EXPECT_EQ(d.statistics.parts, d.parts);
-    EXPECT_TRUE(d.statistics.proven_optimal) << shape.name;
-  }
-}
+#endif  // GCD_REDUCED_SUITE
 
 TEST(Decomposition, SameSeedSameLabelsAnyThreadCount)
 {
