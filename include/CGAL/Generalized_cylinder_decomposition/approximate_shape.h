@@ -63,17 +63,14 @@ inline double curve_radius(const Rectified_curve& curve)
 // leaves out planes that cut a neighbouring part or run along a cap; when that leaves less
 // than half of the sections that lie mostly (half their length) on the part's faces, the
 // latter, for a part whose axis the measure drew at a slant to its faces.
-template <class Slicer, class TriangleMesh, class VertexPointMap, class PointRange>
+template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange, class PointRange>
 std::vector<Section_points> cross_sections_of_part(const Slicer& slicer, const TriangleMesh& tm,
-                                                   const VertexPointMap& vpm, const PointRange& axis, double spacing,
-                                                   const std::vector<bool>& own_face)
+                                                   const VertexPointMap& vpm, const FaceRange& part_faces,
+                                                   const PointRange& axis, double spacing)
 {
-  const auto own = [&](auto f, const Vec3&) { return bool(own_face[get(slicer.face_index_map(), f)]); };
-  const auto crossed = [&](auto f, const Vec3& direction) {
-    return own(f, direction) && std::abs(dot(triangle_normal(face_points(f, tm, vpm)), normalized(direction))) <= 0.5;
-  };
-  std::vector<Section_points> crossing = part_sections(slicer, axis, spacing, crossed, 0.8);
-  std::vector<Section_points> mostly_own = part_sections(slicer, axis, spacing, own, 0.5);
+  const std::vector<Part_section> sections = part_sections(slicer, tm, vpm, part_faces, axis, spacing);
+  std::vector<Section_points> crossing = sections_with(sections, &Part_section::wall_length, 0.8);
+  std::vector<Section_points> mostly_own = sections_with(sections, &Part_section::own_length, 0.5);
   return 2 * crossing.size() >= mostly_own.size() ? crossing : mostly_own;
 }
 
@@ -105,9 +102,7 @@ std::vector<Sliced_part> sliced_parts(const Slicer& slicer, const TriangleMesh& 
   std::vector<Sliced_part> parts;
   for (const auto& gc : cylinders) {
     if (!gc.is_measured || gc.axis.size() < 2) continue;
-    std::vector<bool> own_face(num_faces(tm), false);
-    for (auto f : gc.faces) own_face[get(slicer.face_index_map(), f)] = true;
-    const std::vector<Section_points> sections = cross_sections_of_part(slicer, tm, vpm, gc.axis, spacing, own_face);
+    const std::vector<Section_points> sections = cross_sections_of_part(slicer, tm, vpm, gc.faces, gc.axis, spacing);
     if (sections.empty()) continue;
     parts.push_back(rectified_about_axis(sections, samples_per_profile));
     described.push_back(&gc);

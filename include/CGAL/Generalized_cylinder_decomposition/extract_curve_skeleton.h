@@ -41,14 +41,9 @@ template <class Slicer, class TriangleMesh, class VertexPointMap, class Cylinder
 std::vector<Vec3> centred_axis(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
                                const Cylinder& gc, double spacing)
 {
-  std::vector<bool> own_face(num_faces(tm), false);
-  for (auto f : gc.faces) own_face[get(slicer.face_index_map(), f)] = true;
-  const auto crossed_own_face = [&](auto f, const Vec3& direction) {
-    return own_face[get(slicer.face_index_map(), f)] &&
-           std::abs(dot(triangle_normal(face_points(f, tm, vpm)), normalized(direction))) <= 0.5;
-  };
   std::vector<Vec3> axis;
-  for (const Section_points& s : part_sections(slicer, gc.axis, spacing, crossed_own_face, 0.95)) {
+  for (const Section_points& s :
+       sections_with(part_sections(slicer, tm, vpm, gc.faces, gc.axis, spacing), &Part_section::wall_length, 0.95)) {
     const Vec3 centroid = polyline_centroid(s.points, s.closed);
     double radius = 0.;
     for (const Vec3& p : s.points) radius += norm(sub(p, centroid));

@@ -10,11 +10,13 @@
 // from the parts afterwards (the skeleton, the approximation): a plane across the axis
 // near a junction also cuts the neighbouring part, and such a profile is not this part's.
 
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/axis_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/profile_variation.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -22,39 +24,73 @@ namespace CGAL {
 namespace Generalized_cylinder_decomposition {
 namespace internal {
 
-// The dense sections of a part along its axis with at least the fraction `fraction` of
-// their length on faces `counts(face, axis_direction)` accepts (the part's own faces, say:
-// near a junction, a plane across the axis also cuts the neighbouring part, and that
-// profile is not this part's). Of the remaining sections, those of the more common kind
-// (closed or open) are kept.
-template <class Slicer, class PointRange, class SegmentCounts>
-std::vector<Section_points> part_sections(const Slicer& slicer, const PointRange& axis, double spacing,
-                                          const SegmentCounts& counts, double fraction)
+// A dense section of a part along its axis, with how much of its length lies on the
+// part's own faces, and on those of them that are walls along the axis (a normal at least
+// 60 degrees from it; not caps across it).
+struct Part_section
 {
+  Section_points section;
+  double length = 0.;
+  double own_length = 0.;
+  double wall_length = 0.;
+};
+
+// The faces of `part_faces` by face index.
+template <class Slicer, class TriangleMesh, class FaceRange>
+std::vector<bool> own_faces(const Slicer& slicer, const TriangleMesh& tm, const FaceRange& part_faces)
+{
+  std::vector<bool> own(num_faces(tm), false);
+  for (auto f : part_faces) own[get(slicer.face_index_map(), f)] = true;
+  return own;
+}
+
+// The dense sections of the part made of `part_faces` along its axis, each cut once;
+// `sections_with` keeps those of them that lie mostly on the part.
+template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange, class PointRange>
+std::vector<Part_section> part_sections(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                                        const FaceRange& part_faces, const PointRange& axis, double spacing)
+{
+  const std::vector<bool> own = own_faces(slicer, tm, part_faces);
   std::vector<Vec3> polyline;
   for (const auto& p : axis) polyline.push_back(to_array(p));
-  std::vector<Section_points> sections;
-  std::size_t closed = 0;
+  std::vector<Part_section> sections;
   for (const Axis_sample& sample : resample_axis(polyline, spacing, 2, 512, Axis_ends::on_the_ends)) {
     const auto profile = enclosing_profile(slicer, sample.point, sample.tangent);
     if (!profile || profile->points.size() < 2) continue;
-    double counted = 0., total = 0.;
+    Part_section s{Section_points{sample.point, sample.tangent, {}, profile->closed}};
     for (std::size_t i = 0; i < profile->number_of_segments(); ++i) {
       const double length = norm(sub(to_array(profile->segment_target(i)), to_array(profile->points[i])));
-      total += length;
-      if (counts(profile->faces[i], sample.tangent)) counted += length;
+      s.length += length;
+      const auto f = profile->faces[i];
+      if (!own[get(slicer.face_index_map(), f)]) continue;
+      s.own_length += length;
+      if (std::abs(dot(triangle_normal(face_points(f, tm, vpm)), normalized(sample.tangent))) <= 0.5)
+        s.wall_length += length;
     }
-    if (!(counted >= fraction * total)) continue;
-    Section_points section{sample.point, sample.tangent, {}, profile->closed};
-    for (const auto& p : profile->points) section.points.push_back(to_array(p));
-    closed += section.closed ? 1 : 0;
-    sections.push_back(std::move(section));
+    for (const auto& p : profile->points) s.section.points.push_back(to_array(p));
+    sections.push_back(std::move(s));
   }
-  const bool keep_closed = 2 * closed >= sections.size();
-  sections.erase(std::remove_if(sections.begin(), sections.end(),
-                                [&](const Section_points& s) { return s.closed != keep_closed; }),
-                 sections.end());
   return sections;
+}
+
+// The sections with at least the fraction `fraction` of their length counted by
+// `counted` (`&Part_section::own_length` or `&Part_section::wall_length`: near a junction,
+// a plane across the axis also cuts the neighbouring part, and that profile is not this
+// part's). Of them, those of the more common kind (closed or open) are kept.
+inline std::vector<Section_points> sections_with(const std::vector<Part_section>& sections,
+                                                 double Part_section::*counted, double fraction)
+{
+  std::vector<Section_points> kept;
+  std::size_t closed = 0;
+  for (const Part_section& s : sections) {
+    if (!(s.*counted >= fraction * s.length)) continue;
+    closed += s.section.closed ? 1 : 0;
+    kept.push_back(s.section);
+  }
+  const bool keep_closed = 2 * closed >= kept.size();
+  kept.erase(std::remove_if(kept.begin(), kept.end(), [&](const Section_points& s) { return s.closed != keep_closed; }),
+             kept.end());
+  return kept;
 }
 
 }  // namespace internal
