@@ -1,12 +1,12 @@
 // The data-set runner of the Princeton Segmentation Benchmark.
 //
 //   psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]
-//                 [--samples N] [--boundary-refinement on|off]
+//                 [--samples N] [--boundary-refinement on|off] [--joint-pricing on|off]
 //
-// (`psb_benchmark --segment METHOD OFF SEG SAMPLES REFINEMENT` is what each child process
-// runs.) `--samples` and `--boundary-refinement` set the decomposition's named parameters
-// `number_of_samples` and `boundary_refinement` (for trade-offs and ablations); by
-// default, the package's defaults.
+// (`psb_benchmark --segment METHOD OFF SEG SAMPLES REFINEMENT PRICING` is what each child
+// process runs.) `--samples`, `--boundary-refinement` and `--joint-pricing` set the
+// decomposition's named parameters `number_of_samples`, `boundary_refinement` and
+// `joint_pricing` (for trade-offs and ablations); by default, the package's defaults.
 // ROOT is laid out as ../shared/data/psb: off/<id>.off and seg/<id>/<id>_<k>.seg. Each
 // model is segmented by each method in a fresh process (so that its peak memory is its
 // own, its result does not depend on what ran before it, and a crash or hang of one
@@ -65,6 +65,7 @@ struct Gcd_settings
 {
   std::size_t samples = 0;
   bool boundary_refinement = true;
+  bool joint_pricing = true;
 };
 
 bool on_or_off(const std::string& value)
@@ -101,11 +102,12 @@ Options parse(int argc, char** argv)
     else if (key == "--methods") o.methods = split(value);
     else if (key == "--samples") o.gcd.samples = std::stoul(value);
     else if (key == "--boundary-refinement") o.gcd.boundary_refinement = on_or_off(value);
+    else if (key == "--joint-pricing") o.gcd.joint_pricing = on_or_off(value);
     else throw std::invalid_argument("unknown option " + key);
   }
   if (o.data.empty() || o.out.empty())
     throw std::invalid_argument("usage: psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf] "
-                                "[--samples N] [--boundary-refinement on|off]");
+                                "[--samples N] [--boundary-refinement on|off] [--joint-pricing on|off]");
   for (const auto& m : o.methods)
     if (m != "gcd" && m != "sdf" && m != "mcf") throw std::invalid_argument("unknown method " + m);
   if (o.ids.empty())
@@ -186,7 +188,9 @@ std::vector<std::size_t> segment(const std::string& method, const Gcd_settings& 
   auto map = mesh.add_property_map<face_descriptor, std::size_t>("f:segment", 0).first;
   if (method == "gcd") {
     CGAL::Generalized_cylinder_decomposition::Decomposition_statistics statistics;
-    const auto np = CGAL::parameters::statistics(&statistics).boundary_refinement(gcd.boundary_refinement);
+    const auto np = CGAL::parameters::statistics(&statistics)
+                        .boundary_refinement(gcd.boundary_refinement)
+                        .joint_pricing(gcd.joint_pricing);
     if (gcd.samples == 0) CGAL::generalized_cylinder_decomposition(mesh, map, np);
     else CGAL::generalized_cylinder_decomposition(mesh, map, np.number_of_samples(gcd.samples));
     stages = {statistics.sampling_seconds,       statistics.local_cylinder_seconds, statistics.merging_seconds,
@@ -242,12 +246,13 @@ int segment_in_this_process(const char* method, const char* off, const char* seg
 // resident memory from wait4.
 Run run_in_child(const std::string& method, const Gcd_settings& gcd, const fs::path& off, const fs::path& seg)
 {
-  const std::string samples = std::to_string(gcd.samples), refinement = gcd.boundary_refinement ? "on" : "off";
+  const std::string samples = std::to_string(gcd.samples), refinement = gcd.boundary_refinement ? "on" : "off",
+                    pricing = gcd.joint_pricing ? "on" : "off";
   const pid_t pid = fork();
   if (pid == 0) {
     alarm(900);  // kept across exec
     execl("/proc/self/exe", "psb_benchmark", "--segment", method.c_str(), off.c_str(), seg.c_str(),
-          samples.c_str(), refinement.c_str(), static_cast<char*>(nullptr));
+          samples.c_str(), refinement.c_str(), pricing.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
   Run run;
@@ -471,9 +476,9 @@ void write_summaries(const fs::path& out, const Sums_by_group& sums)
 
 int main(int argc, char** argv)
 {
-  if (argc == 7 && std::string(argv[1]) == "--segment")
+  if (argc == 8 && std::string(argv[1]) == "--segment")
     return segment_in_this_process(argv[2], argv[3], argv[4],
-                                   Gcd_settings{std::stoul(argv[5]), on_or_off(argv[6])});
+                                   Gcd_settings{std::stoul(argv[5]), on_or_off(argv[6]), on_or_off(argv[7])});
   Options options;
   try {
     options = parse(argc, argv);

@@ -99,8 +99,9 @@ int main(int argc, char** argv)
               statistics.building_block_seconds, statistics.candidate_seconds, statistics.cover_seconds,
               statistics.total_seconds);
   for (const auto& gc : cylinders)
-    std::printf("part %zu: %zu faces, cylindricity %.4f (Es %.4f, Ev %.4f), %zu control profiles\n", gc.part,
-                gc.faces.size(), gc.cylindricity, gc.straightness, gc.profile_variation, gc.control_sections.size());
+    std::printf("part %zu: %zu faces, cylindricity %.4f (Es %.4f, Ev %.4f), joints %.4f, %zu control profiles\n",
+                gc.part, gc.faces.size(), gc.cylindricity, gc.straightness, gc.profile_variation, gc.joint_cost,
+                gc.control_sections.size());
   std::printf("wrote %s.ply and %s.seg\n", prefix.c_str(), prefix.c_str());
   return 0;
 }

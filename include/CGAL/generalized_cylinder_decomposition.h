@@ -81,7 +81,7 @@ in the input's coordinates.
        CGAL 5.5 cannot add members to its own chain, so begin the chain with one of the
        package's parameters (`description_length`, `profile_weight`, `tolerance`,
        `cylindricity_threshold`, `cylindricity_measure`, `cover_solver`,
-       `overlapping_cover`, `boundary_refinement`, `generalized_cylinders`, `statistics`) to chain the others
+       `overlapping_cover`, `boundary_refinement`, `joint_pricing`, `generalized_cylinders`, `statistics`) to chain the others
        in any order; a chain of CGAL's parameters alone is accepted too.
 
 \cgalNamedParamsBegin
@@ -138,6 +138,14 @@ in the input's coordinates.
     \cgalParamDescription{whether the boundaries between the parts are moved by a graph cut
                           to where the parts describe the faces as well and the surface
                           folds inwards (beyond the paper); not done for an overlapping cover}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{joint_pricing}
+    \cgalParamDescription{whether a candidate pays for each joint it takes by how badly its
+                          profiles describe the joint (see the user manual); if not, a
+                          candidate takes the joints it borders for free, as this package
+                          did before (for ablations)}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

@@ -7,6 +7,7 @@
 
 #include <CGAL/generalized_cylinder_decomposition.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/greedy_growth.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/boundary_refinement.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -116,6 +117,12 @@ void expect_every_face_in_one_part(const Synthetic_shapes::Labeled_shape& shape,
     }
   }
   EXPECT_EQ(faces_in_parts, num_faces(shape.mesh)) << shape.name;
+  double cost = 0.;
+  for (const auto& cylinder : d.cylinders) {
+    EXPECT_GE(cylinder.joint_cost, 0.);
+    cost += cylinder.cylindricity + cylinder.joint_cost;
+  }
+  EXPECT_NEAR(cost, d.statistics.objective, 1e-9) << shape.name;
   EXPECT_EQ(d.statistics.parts, d.parts);
   EXPECT_TRUE(d.statistics.proven_optimal) << shape.name;
 }
@@ -174,21 +181,22 @@ TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
 // test can fail.
 TEST(Decomposition, ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
 {
-  std::printf("| shape | exact cover objective | parts | greedy objective | parts |\n| --- | --- | --- | --- | --- |\n");
+  std::printf("| shape | exact cover objective | parts | greedy objective | parts | greedy uncovered area |\n"
+              "| --- | --- | --- | --- | --- | --- |\n");
   for (const auto& shape : shapes()) {
     GCD::Decomposition<Mesh> pipeline(shape.mesh);
     pipeline.sample();
     pipeline.build_local_cylinders();
     const GI::Greedy_decomposition greedy =
         GI::greedy_merging(pipeline.slicer(), pipeline.measure(), pipeline.measured_local_cylinders(),
-                           pipeline.face_neighbours_by_index(), pipeline.section_spacing(),
-                           pipeline.normalization_length());
+                           pipeline.face_neighbours_by_index(), pipeline.face_areas(), pipeline.section_spacing(),
+                           pipeline.normalization_length(), GI::Candidate_parameters().unmeasured_cost);
     pipeline.merge();
     pipeline.build_blocks_and_joints();
     pipeline.build_candidates();
     const GCD::Set_cover cover = pipeline.solve(GCD::Exact_cover_solver());
-    std::printf("| %s | %.4f | %zu | %.4f | %zu |\n", shape.name.c_str(), cover.cost, cover.sets.size(),
-                greedy.objective, greedy.part_cylindricity.size());
+    std::printf("| %s | %.4f | %zu | %.4f | %zu | %.4f |\n", shape.name.c_str(), cover.cost, cover.sets.size(),
+                greedy.objective, greedy.part_cylindricity.size(), greedy.uncovered_share);
     EXPECT_LE(cover.cost, greedy.objective + 1e-12) << shape.name;
   }
 }
@@ -222,6 +230,53 @@ TEST(Decomposition, RefinedBoundariesFitTheGroundTruthAtLeastAsWell)
   EXPECT_LE(refined_sum / double(count), blocks_sum / double(count));
 }
 #endif  // GCD_REDUCED_SUITE
+
+// A strip of three parts along x (true boundaries at x = 10 and 20), each described by
+// profiles across the strip at every unit of its own third, starts with both boundaries
+// three units inside the middle part: the middle part must grow to both of its ends. Only
+// an alpha expansion that grows every label does this (CGAL 5.5's MaxFlow variant grows
+// the first label only).
+TEST(Boundary_refinement, EveryPartGrowsToWhereItDescribesTheSurface)
+{
+  Mesh strip;
+  CGAL::make_grid(30, 4, strip, [](std::size_t i, std::size_t j) { return Kernel::Point_3(double(i), double(j), 0.); },
+                  true);
+  const auto face_index = get(CGAL::face_index, strip);
+  std::vector<face_descriptor> face_list(num_faces(strip));
+  for (face_descriptor f : faces(strip)) face_list[get(face_index, f)] = f;
+  std::vector<double> area;
+  std::vector<GI::Vec3> centroid;
+  for (face_descriptor f : face_list) {
+    const auto p = GI::face_points(f, strip, get(CGAL::vertex_point, strip));
+    area.push_back(GI::triangle_area(p));
+    centroid.push_back(GI::scale(GI::add(GI::add(p[0], p[1]), p[2]), 1. / 3.));
+  }
+  std::vector<GI::Part_profiles> parts(3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    parts[k].spacing = 1.;
+    for (double x = 10. * double(k) + 0.5; x < 10. * double(k + 1); x += 1.) {
+      parts[k].begin.push_back(parts[k].points.size());
+      parts[k].axis_points.push_back({x, 2., 0.});
+      parts[k].directions.push_back({1., 0., 0.});
+      for (double y = 0.; y <= 4.; y += 0.25) parts[k].points.push_back({x, y, 0.});
+    }
+    parts[k].begin.push_back(parts[k].points.size());
+  }
+  std::vector<std::size_t> face_part;
+  for (const GI::Vec3& c : centroid) face_part.push_back(c[0] < 13. ? 0 : (c[0] < 17. ? 1 : 2));
+  GI::Boundary_refinement_parameters parameters;
+  parameters.rings = 8;
+  const auto neighbours = GI::face_neighbours(strip, face_index);
+  GI::Boundary_refinement<Mesh, decltype(get(CGAL::vertex_point, strip)), decltype(face_index)>(
+      strip, get(CGAL::vertex_point, strip), face_index, face_list, neighbours, area, centroid, parameters)
+      .refine(face_part, parts);
+  for (std::size_t f = 0; f < face_list.size(); ++f) {
+    const double x = centroid[f][0];
+    // within a unit and a half of a true boundary both parts describe a face
+    const std::size_t expected = x < 8.5 ? 0 : (x > 11.5 && x < 18.5 ? 1 : (x > 21.5 ? 2 : face_part[f]));
+    EXPECT_EQ(face_part[f], expected) << "face at x = " << x;
+  }
+}
 
 TEST(Decomposition, SameSeedSameLabelsAnyThreadCount)
 {
@@ -319,7 +374,31 @@ TEST(Decomposition, CustomMeasureAndSolverAreUsed)
   EXPECT_GT(*measure.calls, 0u);
   EXPECT_EQ(*solver.calls, 1u);
   EXPECT_EQ(plain.labels, doubled.labels);
-  EXPECT_NEAR(doubled.statistics.objective, 2. * plain.statistics.objective, 1e-9);
+  // the parts' cylindricities double; what their joints cost is priced in area, not by the measure
+  ASSERT_EQ(plain.cylinders.size(), doubled.cylinders.size());
+  for (std::size_t i = 0; i < plain.cylinders.size(); ++i) {
+    EXPECT_NEAR(doubled.cylinders[i].cylindricity, 2. * plain.cylinders[i].cylindricity, 1e-9);
+    EXPECT_NEAR(doubled.cylinders[i].joint_cost, plain.cylinders[i].joint_cost, 1e-9);
+  }
+}
+
+// With joint_pricing(false) a candidate takes the joints it borders for free: no part
+// pays for one, and the objective is the parts' cylindricities alone. The T's bar takes
+// the junction, which none of its profiles describes whole, and pays for it by default.
+TEST(Decomposition, JointPricingCanBeTurnedOff)
+{
+  const auto& shape = shape_named("t_junction");
+  const Decomposed priced = decompose(shape.mesh);
+  const Decomposed free = decompose(shape.mesh, CGAL::parameters::joint_pricing(false));
+  double priced_joints = 0., free_joints = 0., cylindricities = 0.;
+  for (const auto& cylinder : priced.cylinders) priced_joints += cylinder.joint_cost;
+  for (const auto& cylinder : free.cylinders) {
+    free_joints += cylinder.joint_cost;
+    cylindricities += cylinder.cylindricity;
+  }
+  EXPECT_GT(priced_joints, 0.);
+  EXPECT_EQ(free_joints, 0.);
+  EXPECT_NEAR(free.statistics.objective, cylindricities, 1e-9);
 }
 
 TEST(Decomposition, BadInputRaisesInvalidInput)

@@ -256,7 +256,8 @@ public:
     CGAL_precondition(stage_ >= Stage::blocks);
     return run_stage(Stage::candidates, 0.88, 0.92, [&] {
       candidates_ = internal::Candidate_builder<ConcurrencyTag, Measure, Cylinder>(
-                        measure_, non_local_, blocks_, joint_centroids(), normalization_length_, parameters_.candidates)
+                        measure_, non_local_, blocks_, joint_centroids(), joint_samples(), spacing_,
+                        normalization_length_, parameters_.candidates)
                         .build();
       statistics_.chains = candidates_.chains;
       statistics_.candidate_cylinders = candidates_.candidates.size();
@@ -391,6 +392,8 @@ public:
   const std::vector<face_descriptor>& face_list() const { return face_list_; }
   /// the faces across each edge of every face, by face index
   const std::vector<std::vector<std::size_t>>& face_neighbours_by_index() const { return neighbours_; }
+  /// the area of every face, by face index
+  const std::vector<double>& face_areas() const { return area_; }
   /// @}
 
 private:
@@ -485,6 +488,8 @@ private:
     p.random_seed = choose_parameter(get_parameter(np, internal_np::random_seed), p.random_seed);
     p.local.cylindricity_threshold = choose_parameter(get_parameter(np, internal_np::gcd_cylindricity_threshold),
                                                       p.local.cylindricity_threshold);
+    p.candidates.price_joints =
+        choose_parameter(get_parameter(np, internal_np::gcd_joint_pricing), p.candidates.price_joints);
     if (p.number_of_samples == 0 || !(p.local.cylindricity_threshold > 0.))
       throw Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range: number_of_samples "
                           "must be at least 1 and cylindricity_threshold positive");
@@ -521,6 +526,33 @@ private:
       centroids.push_back(internal::scale(c, 1. / weight));
     }
     return centroids;
+  }
+
+  // At most `joint_sample_count` faces of each joint, spread over its faces in index order,
+  // their centroids weighted so that they add up to the joint's share of the mesh's area.
+  std::vector<internal::Joint_samples> joint_samples() const
+  {
+    constexpr std::size_t joint_sample_count = 32;
+    double mesh_area = 0.;
+    for (double a : area_) mesh_area += a;
+    std::vector<internal::Joint_samples> samples;
+    for (const internal::Region& joint : blocks_.joints) {
+      internal::Joint_samples s;
+      const std::size_t step = std::max<std::size_t>(1, joint.faces.size() / joint_sample_count);
+      double joint_area = 0., chosen_area = 0.;
+      for (std::size_t k = 0; k < joint.faces.size(); ++k) {
+        const std::size_t f = joint.faces[k];
+        joint_area += area_[f];
+        if (k % step != 0) continue;
+        s.points.push_back(centroid_[f]);
+        s.weights.push_back(area_[f]);
+        chosen_area += area_[f];
+      }
+      const double scale = chosen_area > 0. && mesh_area > 0. ? joint_area / chosen_area / mesh_area : 0.;
+      for (double& w : s.weights) w *= scale;
+      samples.push_back(std::move(s));
+    }
+    return samples;
   }
 
   std::vector<std::vector<std::size_t>> candidate_sets() const
@@ -580,8 +612,13 @@ private:
     internal::Part_profiles profiles;
     const auto& sections = candidates_.descriptions[candidate.description].evaluation.sections;
     if (!candidates_.descriptions[candidate.description].evaluation.is_valid || sections.size() < 2) return profiles;
-    for (const auto& s : sections)
+    for (const auto& s : sections) {
+      profiles.begin.push_back(profiles.points.size());
+      profiles.axis_points.push_back(internal::to_array(s.axis_point));
+      profiles.directions.push_back(internal::normalized(internal::to_array(s.axis_direction)));
       for (const auto& p : s.points) profiles.points.push_back(internal::to_array(p));
+    }
+    profiles.begin.push_back(profiles.points.size());
     const double length = internal::arc_lengths(sections.size(), [&](std::size_t i) {
                             return internal::to_array(sections[i].axis_point);
                           }).back();
@@ -616,7 +653,8 @@ private:
     Part gc;
     gc.part = id;
     for (std::size_t f : faces_of) gc.faces.push_back(face_list_[f]);
-    gc.cylindricity = candidate.cost;
+    gc.cylindricity = description.cost;
+    gc.joint_cost = candidate.cost - description.cost;
     gc.chained_cylinders = description.cylinders.size();
     gc.is_measured = e.is_valid;
     if (!e.is_valid) return gc;

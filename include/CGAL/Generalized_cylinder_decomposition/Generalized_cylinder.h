@@ -59,8 +59,13 @@ struct Generalized_cylinder
   std::vector<Section> control_sections;
   /// the same control profiles rectified and resampled, as the profile variation compares them
   std::vector<Rectified_profile> control_profiles;
-  /// the cylindricity `straightness + alpha * profile_variation`, the part's cost in the cover
+  /// the cylindricity `straightness + alpha * profile_variation`; the part's cost in the
+  /// cover is `cylindricity + joint_cost`
   double cylindricity = std::numeric_limits<double>::infinity();
+  /// what the joints the part took cost it: the area of theirs that its profiles do not
+  /// describe, as a share of the mesh's area, times the cost of a part the measure cannot
+  /// describe (0 when it took none, or only joints its profiles pass through)
+  double joint_cost = 0.;
   /// the straightness term `Es`
   double straightness = std::numeric_limits<double>::infinity();
   /// the profile variation term `Ev`

@@ -26,6 +26,7 @@
   CGAL_GCD_PARAMETER(gcd_cover_solver_t, exact_cover_solver)             \
   CGAL_GCD_PARAMETER(gcd_overlapping_cover_t, overlapping_cover)         \
   CGAL_GCD_PARAMETER(gcd_boundary_refinement_t, boundary_refinement)     \
+  CGAL_GCD_PARAMETER(gcd_joint_pricing_t, joint_pricing)                 \
   CGAL_GCD_PARAMETER(gcd_generalized_cylinders_t, generalized_cylinders) \
   CGAL_GCD_PARAMETER(gcd_statistics_t, statistics)                       \
   CGAL_GCD_PARAMETER(gcd_number_of_profiles_t, number_of_profiles)       \
@@ -42,6 +43,7 @@ enum gcd_cylindricity_measure_t { gcd_cylindricity_measure };
 enum gcd_cover_solver_t { gcd_cover_solver };
 enum gcd_overlapping_cover_t { gcd_overlapping_cover };
 enum gcd_boundary_refinement_t { gcd_boundary_refinement };
+enum gcd_joint_pricing_t { gcd_joint_pricing };
 enum gcd_generalized_cylinders_t { gcd_generalized_cylinders };
 enum gcd_statistics_t { gcd_statistics };
 enum gcd_number_of_profiles_t { gcd_number_of_profiles };

@@ -11,8 +11,9 @@
 // cheapest unused local cylinder it overlaps or touches that passes criterion (5), each
 // tried once per seed, until none does; then the next seed. Each face goes to the first
 // grown cylinder that covers it. Its objective, the sum of the cylindricities of the
-// grown cylinders that got faces, is what the exact cover is compared with on the same
-// local cylinders.
+// grown cylinders that got faces, and for the faces none covers their share of the
+// mesh's area at `unmeasured_cost` (what the candidates pay for a joint they do not
+// describe at all), is what the exact cover is compared with on the same local cylinders.
 //
 // The grown cylinders are also a second merge order for the over-complete cover: where
 // one covers what a lazily merged cylinder covers, the cheaper description of the two is
@@ -37,6 +38,7 @@ struct Greedy_decomposition
 {
   std::vector<std::size_t> face_part;  // the part of each face; -1 for faces no cylinder covers
   std::vector<double> part_cylindricity;
+  double uncovered_share = 0.;  // of the mesh's area
   double objective = 0.;
 };
 
@@ -110,10 +112,11 @@ std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measur
 
 // The decomposition of the grown cylinders: each face to the first that covers it.
 template <class Cylinder>
-Greedy_decomposition greedy_decomposition(const std::vector<Cylinder>& grown, std::size_t face_count)
+Greedy_decomposition greedy_decomposition(const std::vector<Cylinder>& grown, const std::vector<double>& area,
+                                          double unmeasured_cost)
 {
   Greedy_decomposition result;
-  result.face_part.assign(face_count, std::size_t(-1));
+  result.face_part.assign(area.size(), std::size_t(-1));
   std::vector<std::size_t> part_of_grown(grown.size(), std::size_t(-1));
   for (std::size_t g = 0; g < grown.size(); ++g)
     for (std::size_t f : grown[g].faces) {
@@ -125,17 +128,25 @@ Greedy_decomposition greedy_decomposition(const std::vector<Cylinder>& grown, st
       }
       result.face_part[f] = part_of_grown[g];
     }
+  double total = 0., uncovered = 0.;
+  for (std::size_t f = 0; f < area.size(); ++f) {
+    total += area[f];
+    if (result.face_part[f] == std::size_t(-1)) uncovered += area[f];
+  }
+  result.uncovered_share = total > 0. ? uncovered / total : 0.;
+  result.objective += unmeasured_cost * result.uncovered_share;
   return result;
 }
 
 template <class Slicer, class Measure, class Cylinder>
 Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure, const std::vector<Cylinder>& local,
-                                    const std::vector<std::vector<std::size_t>>& neighbours, double spacing,
-                                    double normalization_length)
+                                    const std::vector<std::vector<std::size_t>>& neighbours,
+                                    const std::vector<double>& area, double spacing, double normalization_length,
+                                    double unmeasured_cost)
 {
   std::size_t measured = 0;
   return greedy_decomposition(grow_cylinders(slicer, measure, local, neighbours, spacing, normalization_length, measured),
-                              neighbours.size());
+                              area, unmeasured_cost);
 }
 
 }  // namespace internal

@@ -20,10 +20,14 @@
 //   any cylinder (that is why it is a joint) and are not measured. A chain is kept, and
 //   grown further, only while it is cheaper than its pieces apart: criterion (5) again.
 // - A joint is not a candidate alone: each candidate may take any of the joints it
-//   borders, at no cost of its own, since the joint adds no description. A joint that
-//   borders no block (a shape with no cylinder at all) is a part by itself, at
-//   `unmeasured_cost`; and where the candidates admit no cover at all, the decomposition
-//   makes every joint such a part and solves again (Decomposition::solve).
+//   borders, bridged or not, and pays for each by how badly its description fits the
+//   joint: the area of the joint farther from the candidate's profiles than a section
+//   spacing or so, at `unmeasured_cost` for the whole mesh's area. Area that no cylinder
+//   describes is never free, and a joint goes to the neighbour whose profiles it
+//   continues (the outer wall of a cup to the inner wall's cylinder, not to the handle).
+//   A joint that borders no block (a shape with no cylinder at all) is a part by itself,
+//   at `unmeasured_cost`; and where the candidates admit no cover at all, the
+//   decomposition makes every joint such a part and solves again (Decomposition::solve).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
@@ -34,8 +38,10 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -50,6 +56,21 @@ struct Candidate_parameters
   std::size_t chain_length = 4;
   /// joints a candidate borders beyond which only none, one or all of them are taken
   std::size_t joint_subsets = 4;
+  /// whether a candidate pays for the joints it takes by how badly it describes them;
+  /// without, joints are free (the named parameter `joint_pricing`, for ablations)
+  bool price_joints = true;
+  /// the distance from a candidate's profiles, in section spacings, up to which a point
+  /// of a joint is described by it, and from which it is not described at all
+  double described_distance = 1.;
+  double undescribed_distance = 3.;
+};
+
+// Points spread over a joint, each standing for a share of the mesh's area (together,
+// the joint's share).
+struct Joint_samples
+{
+  std::vector<Vec3> points;
+  std::vector<double> weights;
 };
 
 template <class GeomTraits, class Evaluation>
@@ -151,6 +172,7 @@ class Candidate_builder
     std::vector<std::uint32_t> blocks;
     std::vector<std::uint32_t> joints;  // bordering joints, sorted
     Sections sections;
+    std::vector<Vec3> profile_points;  // of its sections
     std::size_t description;
     bool chainable;
   };
@@ -164,11 +186,13 @@ class Candidate_builder
   };
 
 public:
+  // `section_spacing` is the distance between the cylinders' sections, in the mesh's units.
   Candidate_builder(const Measure& measure, const std::vector<Cylinder>& cylinders, const Building_blocks& bb,
-                    const std::vector<Vec3>& joint_centroids, double normalization_length,
-                    const Candidate_parameters& parameters)
+                    const std::vector<Vec3>& joint_centroids, const std::vector<Joint_samples>& joint_samples,
+                    double section_spacing, double normalization_length, const Candidate_parameters& parameters)
     : measure_(measure), cylinders_(cylinders), bb_(bb), joint_centroids_(joint_centroids),
-      normalization_length_(normalization_length), parameters_(parameters)
+      joint_samples_(joint_samples), section_spacing_(section_spacing), normalization_length_(normalization_length),
+      parameters_(parameters)
   {}
 
   Candidate_set<Geom_traits, Evaluation> build()
@@ -185,6 +209,7 @@ public:
         d.joints = {j};
         d.cost = parameters_.unmeasured_cost;
         result_.descriptions.push_back(std::move(d));
+        description_pieces_.emplace_back();
         add_candidate(result_.descriptions.size() - 1, {}, {j});
       }
     return std::move(result_);
@@ -218,6 +243,8 @@ private:
       for (std::uint32_t b : piece.blocks)
         piece.joints.insert(piece.joints.end(), joints_of_block[b].begin(), joints_of_block[b].end());
       sort_unique(piece.joints);
+      for (const auto& section : piece.sections)
+        for (const auto& point : section.section.points) piece.profile_points.push_back(to_array(point));
     });
     for (std::size_t p = 0; p < sets.size(); ++p) {
       Description d;
@@ -227,6 +254,7 @@ private:
       d.evaluation = std::move(evaluations[p]);
       pieces_[p].description = result_.descriptions.size();
       result_.descriptions.push_back(std::move(d));
+      description_pieces_.push_back({p});
     }
   }
 
@@ -267,6 +295,7 @@ private:
     std::sort(candidate.elements.begin(), candidate.elements.end());
     candidate.description = description;
     candidate.cost = result_.descriptions[description].cost;
+    for (std::uint32_t j : joints) candidate.cost += joint_cost(description, j);
     // of two candidates over the same elements, the cheaper is the only one worth keeping
     const auto found = best_over_.find(candidate.elements);
     if (found != best_over_.end()) {
@@ -276,6 +305,40 @@ private:
     }
     best_over_.emplace(candidate.elements, result_.candidates.size());
     result_.candidates.push_back(std::move(candidate));
+  }
+
+  // What taking joint `j` costs the candidates of `description`: each point of the joint
+  // costs its share of the area, scaled from 0 where the description's profiles pass
+  // within `described_distance` section spacings of it to 1 from `undescribed_distance`.
+  // A joint that is a part by itself (no pieces) already costs `unmeasured_cost`.
+  double joint_cost(std::size_t description, std::uint32_t j)
+  {
+    if (!parameters_.price_joints || description_pieces_[description].empty()) return 0.;
+    const auto key = std::make_pair(description, j);
+    const auto found = joint_cost_of_.find(key);
+    if (found != joint_cost_of_.end()) return found->second;
+    const Joint_samples& samples = joint_samples_[j];
+    const bool measured = result_.descriptions[description].evaluation.is_valid;
+    double share = 0.;
+    for (std::size_t i = 0; i < samples.points.size(); ++i)
+      share += samples.weights[i] * (measured ? badness(samples.points[i], description_pieces_[description]) : 1.);
+    const double cost = parameters_.unmeasured_cost * share;
+    joint_cost_of_.emplace(key, cost);
+    return cost;
+  }
+
+  // 0 for a point the profiles of `pieces` describe, up to 1 for one they do not
+  double badness(const Vec3& point, const std::vector<std::size_t>& pieces) const
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t p : pieces)
+      for (const Vec3& q : pieces_[p].profile_points) {
+        const Vec3 d = sub(point, q);
+        nearest = std::min(nearest, dot(d, d));
+      }
+    const double distance = std::sqrt(nearest) / section_spacing_;
+    const double span = parameters_.undescribed_distance - parameters_.described_distance;
+    return std::clamp((distance - parameters_.described_distance) / span, 0., 1.);
   }
 
   // `sections` of a piece in the order that ends nearest to `toward` (or starts there).
@@ -387,6 +450,7 @@ private:
     d.cost = chain.cost;
     d.evaluation = std::move(evaluation);
     result_.descriptions.push_back(std::move(d));
+    description_pieces_.push_back(chain.pieces);
     ++result_.chains;
     const auto& stored = result_.descriptions.back();
     add_with_joints(result_.descriptions.size() - 1, stored.blocks, stored.joints, bordering);
@@ -396,9 +460,13 @@ private:
   const std::vector<Cylinder>& cylinders_;
   const Building_blocks& bb_;
   const std::vector<Vec3>& joint_centroids_;
+  const std::vector<Joint_samples>& joint_samples_;
+  double section_spacing_;
   double normalization_length_;
   Candidate_parameters parameters_;
   std::vector<Piece> pieces_;
+  std::vector<std::vector<std::size_t>> description_pieces_;  // the pieces of each description
+  std::map<std::pair<std::size_t, std::uint32_t>, double> joint_cost_of_;
   std::vector<std::vector<std::size_t>> pieces_by_joint_;
   std::map<std::vector<std::size_t>, double> chain_cost_;
   std::map<std::vector<std::size_t>, std::size_t> best_over_;

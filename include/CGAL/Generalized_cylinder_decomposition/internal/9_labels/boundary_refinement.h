@@ -12,24 +12,36 @@
 // wherever the last profile of a cylinder happened to be cut; a person draws the boundary
 // at the crease where the parts meet.
 //
-// - Data term: how well each part describes a face, the distance from the face to the
-//   nearest point of the part's dense profiles in units of the part's own section
-//   spacing, capped (a face that far is not described by it), times the face's area. A
-//   part the measure could not describe costs the cap everywhere.
+// - Data term: how badly each part describes a face: the face is taken to the plane of
+//   the part's nearest dense profile (along the axis), where its distance to that profile
+//   is the error of the swept surface, plus how much farther than half a section spacing
+//   it had to travel (beyond the ends of the part, or across a gap between its profiles);
+//   in units of the part's own section spacing, capped (a face that far is not described
+//   by it), times the face's area. A part the measure could not describe costs the cap
+//   everywhere.
 // - Smoothness term: the length of the edges cut, each weighted down where the edge is a
 //   concave crease, so that the cut moves to where the surface folds inwards.
 // - Only the faces within `rings` rings of a boundary may change part, and only to a part
-//   found within `rings + 1` rings of them; the ring around them holds its parts.
+//   found within `rings + 1` rings of them; the ring around them holds its parts. The
+//   band falls into pieces that no edge joins, each cut on its own with its own parts as
+//   the labels: the energy is a sum over the pieces, and an alpha expansion costs a
+//   max-flow per label over the whole graph it is given.
 //
-// The max-flow is Kolmogorov's (CGAL's Alpha_expansion_MaxFlow_tag, from Surface_mesh_
-// segmentation): with Boost's Boykov-Kolmogorov, GCC reports maybe-uninitialized values
-// inside Boost's headers.
+// The max-flow is Boost's Boykov-Kolmogorov on a compressed sparse row graph. Not CGAL
+// 5.5's Alpha_expansion_MaxFlow_tag: its graph keeps the flow of the previous expansion
+// move (MaxFlow::Graph::clear does not reset it), so every move after the first is
+// rejected as no better, and only the first label ever grows. Not Boost's adjacency-list
+// variant: GCC 12 reports maybe-uninitialized values inside Boost's headers with it. The
+// compressed-sparse-row variant finds each reverse edge by scanning its source's out
+// edges, the terminals' among them, which costs the square of the nodes: another reason
+// to cut the pieces of the band apart (on the 190 PSB models the refinement is 0.9% of
+// the time, at most 9% of a model's).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Union_find.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
-#include <CGAL/boost/graph/Alpha_expansion_MaxFlow_tag.h>
 #include <CGAL/boost/graph/alpha_expansion_graphcut.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -39,6 +51,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -54,16 +67,20 @@ struct Boundary_refinement_parameters
   double smoothness = 1.;
   /// a concave edge whose normals turn by this much (radians) or more costs 5% to cut
   double crease_angle = 3.14159265358979323846 / 3.;
-  /// the distance from a part's profiles, in its section spacings, beyond which a face is
-  /// not described by the part
+  /// the most a face costs, in section spacings: a face that far from a part's profiles is
+  /// not described by it
   double distance_cap = 2.;
 };
 
-// What the data term needs of a part: the points of its dense profiles and their spacing.
+// What the data term needs of a part: its dense profiles, each with its axis point and
+// direction, the points of profile k being points[begin[k] .. begin[k + 1]), and their
+// spacing.
 struct Part_profiles
 {
   std::vector<Vec3> points;
-  double spacing = 0.;  // 0 for a part the measure could not describe
+  std::vector<Vec3> axis_points, directions;
+  std::vector<std::size_t> begin;  // one more than there are profiles
+  double spacing = 0.;             // 0 for a part the measure could not describe
 };
 
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
@@ -88,20 +105,74 @@ public:
   {
     if (parts.size() < 2) return;
     const std::vector<std::size_t> depth = ring_depths(face_part);
-    std::vector<std::size_t> node_of(face_part.size(), std::size_t(-1));
-    Graph graph;
+    std::vector<std::vector<std::size_t>> labels(face_part.size());  // none: not in the band
     for (std::size_t f = 0; f < face_part.size(); ++f)
-      if (depth[f] <= parameters_.rings + 1) node_of[f] = add_node(graph, f, face_part, depth, parts);
-    if (num_vertices(graph) == 0) return;
-    add_links(graph, node_of, depth);
-    CGAL::alpha_expansion_graphcut(graph, get(&Link::cost, graph), get(&Node::costs, graph), get(&Node::label, graph),
-                                   CGAL::parameters::vertex_index_map(get(boost::vertex_index, graph))
-                                       .implementation_tag(CGAL::Alpha_expansion_MaxFlow_tag()));
-    for (std::size_t f = 0; f < face_part.size(); ++f)
-      if (node_of[f] != std::size_t(-1)) face_part[f] = graph[node_of[f]].label;
+      if (depth[f] <= parameters_.rings + 1) labels[f] = nearby_parts(f, face_part);
+    std::vector<std::size_t> refined = face_part;
+    for (const std::vector<std::size_t>& component : band_components(labels, depth))
+      refine_component(component, labels, depth, parts, face_part, refined);
+    face_part = std::move(refined);
   }
 
 private:
+  // whether faces f and g, next to each other, are linked in the graph: both in the band,
+  // not both in the ring around it
+  bool linked(std::size_t f, std::size_t g, const std::vector<std::vector<std::size_t>>& labels,
+              const std::vector<std::size_t>& depth) const
+  {
+    return !labels[f].empty() && !labels[g].empty() && (depth[f] <= parameters_.rings || depth[g] <= parameters_.rings);
+  }
+
+  // the faces of the band, in pieces that no link joins
+  std::vector<std::vector<std::size_t>> band_components(const std::vector<std::vector<std::size_t>>& labels,
+                                                        const std::vector<std::size_t>& depth) const
+  {
+    Union_find pieces(labels.size());
+    for (std::size_t f = 0; f < labels.size(); ++f)
+      for (std::size_t g : neighbours_[f])
+        if (linked(f, g, labels, depth)) pieces.unite(f, g);
+    std::vector<std::vector<std::size_t>> components;
+    std::vector<std::size_t> component_of(labels.size(), std::size_t(-1));
+    for (std::size_t f = 0; f < labels.size(); ++f) {
+      if (labels[f].empty()) continue;
+      std::size_t& c = component_of[pieces.find(f)];
+      if (c == std::size_t(-1)) {
+        c = components.size();
+        components.emplace_back();
+      }
+      components[c].push_back(f);
+    }
+    return components;
+  }
+
+  // the alpha expansion over one piece of the band, its parts numbered locally
+  void refine_component(const std::vector<std::size_t>& component, const std::vector<std::vector<std::size_t>>& labels,
+                        const std::vector<std::size_t>& depth, const std::vector<Part_profiles>& parts,
+                        const std::vector<std::size_t>& face_part, std::vector<std::size_t>& refined) const
+  {
+    std::vector<std::size_t> local_parts;
+    for (std::size_t f : component) local_parts.insert(local_parts.end(), labels[f].begin(), labels[f].end());
+    sort_unique(local_parts);
+    if (local_parts.size() < 2) return;
+    const auto local = [&](std::size_t part) {
+      return std::size_t(std::lower_bound(local_parts.begin(), local_parts.end(), part) - local_parts.begin());
+    };
+    Graph graph;
+    std::unordered_map<std::size_t, std::size_t> node_of;
+    for (std::size_t f : component) {
+      Node node;
+      node.label = local(face_part[f]);
+      node.costs.assign(local_parts.size(), fixed_cost);
+      for (std::size_t l : labels[f]) node.costs[local(l)] = label_cost(f, l, face_part, depth, parts);
+      node_of.emplace(f, add_vertex(node, graph));
+    }
+    for (std::size_t f : component) add_links(graph, f, node_of, labels, depth);
+    CGAL::alpha_expansion_graphcut(graph, get(&Link::cost, graph), get(&Node::costs, graph), get(&Node::label, graph),
+                                   CGAL::parameters::vertex_index_map(get(boost::vertex_index, graph))
+                                       .implementation_tag(CGAL::Alpha_expansion_boost_compressed_sparse_row_tag()));
+    for (std::size_t f : component) refined[f] = local_parts[graph[node_of.at(f)].label];
+  }
+
   // the number of rings from each face to the nearest face of another part (0 on a
   // boundary), up to rings + 1; past that, -1
   std::vector<std::size_t> ring_depths(const std::vector<std::size_t>& face_part) const
@@ -145,51 +216,56 @@ private:
     return labels;
   }
 
-  // how badly `part` describes face `f`, in section spacings, at most the cap
+  // how badly `part` describes face `f`, in section spacings, at most the cap (see the
+  // data term above)
   double description_cost(std::size_t f, const Part_profiles& part) const
   {
-    if (!(part.spacing > 0.)) return parameters_.distance_cap;
+    if (!(part.spacing > 0.) || part.axis_points.empty()) return parameters_.distance_cap;
+    const Vec3& c = centroid_[f];
+    std::size_t nearest_profile = 0;
+    double nearest_axis = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < part.axis_points.size(); ++k) {
+      const Vec3 d = sub(c, part.axis_points[k]);
+      if (dot(d, d) < nearest_axis) {
+        nearest_axis = dot(d, d);
+        nearest_profile = k;
+      }
+    }
+    const double along = dot(sub(c, part.axis_points[nearest_profile]), part.directions[nearest_profile]);
+    const Vec3 in_plane = sub(c, scale(part.directions[nearest_profile], along));
     double nearest = std::numeric_limits<double>::infinity();
-    for (const Vec3& p : part.points) {
-      const Vec3 d = sub(centroid_[f], p);
+    for (std::size_t i = part.begin[nearest_profile]; i < part.begin[nearest_profile + 1]; ++i) {
+      const Vec3 d = sub(in_plane, part.points[i]);
       nearest = std::min(nearest, dot(d, d));
     }
-    return std::min(std::sqrt(nearest) / part.spacing, parameters_.distance_cap);
+    const double travel = std::max(0., std::abs(along) - 0.5 * part.spacing);
+    const double distance = (std::sqrt(nearest) + travel) / part.spacing;
+    return std::min(distance, parameters_.distance_cap);
   }
 
-  std::size_t add_node(Graph& graph, std::size_t f, const std::vector<std::size_t>& face_part,
-                       const std::vector<std::size_t>& depth, const std::vector<Part_profiles>& parts) const
+  // what face `f` costs in `part` (in the ring around the band, only its own part is
+  // allowed)
+  double label_cost(std::size_t f, std::size_t part, const std::vector<std::size_t>& face_part,
+                    const std::vector<std::size_t>& depth, const std::vector<Part_profiles>& parts) const
   {
-    Node node;
-    node.label = face_part[f];
-    node.costs.assign(parts.size(), fixed_cost);
-    if (depth[f] > parameters_.rings) {
-      node.costs[face_part[f]] = 0.;  // the ring around the band holds its part
-    } else {
-      const double weight = area_[f] / mean_area_;
-      // a face that two parts describe alike stays where it is, whichever way the
-      // max-flow solver breaks the tie
-      const double change = 0.01 * parameters_.distance_cap;
-      for (std::size_t l : nearby_parts(f, face_part))
-        node.costs[l] = weight * (description_cost(f, parts[l]) + (l == face_part[f] ? 0. : change));
-    }
-    return add_vertex(node, graph);
+    if (depth[f] > parameters_.rings) return part == face_part[f] ? 0. : fixed_cost;
+    // a face that two parts describe alike stays where it is, whichever way the max-flow
+    // solver breaks the tie
+    const double change = part == face_part[f] ? 0. : 0.01 * parameters_.distance_cap;
+    return area_[f] / mean_area_ * (description_cost(f, parts[part]) + change);
   }
 
-  void add_links(Graph& graph, const std::vector<std::size_t>& node_of, const std::vector<std::size_t>& depth) const
+  void add_links(Graph& graph, std::size_t f, const std::unordered_map<std::size_t, std::size_t>& node_of,
+                 const std::vector<std::vector<std::size_t>>& labels, const std::vector<std::size_t>& depth) const
   {
-    for (std::size_t f = 0; f < node_of.size(); ++f) {
-      if (node_of[f] == std::size_t(-1)) continue;
-      for (auto h : halfedges_around_face(halfedge(face_list_[f], tm_), tm_)) {
-        const auto other = face(opposite(h, tm_), tm_);
-        if (other == boost::graph_traits<TriangleMesh>::null_face()) continue;
-        const std::size_t g = get(face_index_, other);
-        if (g <= f || node_of[g] == std::size_t(-1) || (depth[f] > parameters_.rings && depth[g] > parameters_.rings))
-          continue;
-        Link link;
-        link.cost = parameters_.smoothness * edge_length(h) / mean_edge_length_ * crease_weight(h);
-        add_edge(node_of[f], node_of[g], link, graph);
-      }
+    for (auto h : halfedges_around_face(halfedge(face_list_[f], tm_), tm_)) {
+      const auto other = face(opposite(h, tm_), tm_);
+      if (other == boost::graph_traits<TriangleMesh>::null_face()) continue;
+      const std::size_t g = get(face_index_, other);
+      if (g <= f || !linked(f, g, labels, depth)) continue;
+      Link link;
+      link.cost = parameters_.smoothness * edge_length(h) / mean_edge_length_ * crease_weight(h);
+      add_edge(node_of.at(f), node_of.at(g), link, graph);
     }
   }
 
