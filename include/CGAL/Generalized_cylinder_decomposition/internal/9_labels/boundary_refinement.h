@@ -108,10 +108,9 @@ public:
     std::vector<std::vector<std::size_t>> labels(face_part.size());  // none: not in the band
     for (std::size_t f = 0; f < face_part.size(); ++f)
       if (depth[f] <= parameters_.rings + 1) labels[f] = nearby_parts(f, face_part);
-    std::vector<std::size_t> refined = face_part;
+    // each piece reads and writes the parts of its own faces only
     for (const std::vector<std::size_t>& component : band_components(labels, depth))
-      refine_component(component, labels, depth, parts, face_part, refined);
-    face_part = std::move(refined);
+      refine_component(component, labels, depth, parts, face_part);
   }
 
 private:
@@ -148,7 +147,7 @@ private:
   // the alpha expansion over one piece of the band, its parts numbered locally
   void refine_component(const std::vector<std::size_t>& component, const std::vector<std::vector<std::size_t>>& labels,
                         const std::vector<std::size_t>& depth, const std::vector<Part_profiles>& parts,
-                        const std::vector<std::size_t>& face_part, std::vector<std::size_t>& refined) const
+                        std::vector<std::size_t>& face_part) const
   {
     std::vector<std::size_t> local_parts;
     for (std::size_t f : component) local_parts.insert(local_parts.end(), labels[f].begin(), labels[f].end());
@@ -170,7 +169,7 @@ private:
     CGAL::alpha_expansion_graphcut(graph, get(&Link::cost, graph), get(&Node::costs, graph), get(&Node::label, graph),
                                    CGAL::parameters::vertex_index_map(get(boost::vertex_index, graph))
                                        .implementation_tag(CGAL::Alpha_expansion_boost_compressed_sparse_row_tag()));
-    for (std::size_t f : component) refined[f] = local_parts[graph[node_of.at(f)].label];
+    for (std::size_t f : component) face_part[f] = local_parts[graph[node_of.at(f)].label];
   }
 
   // the number of rings from each face to the nearest face of another part (0 on a
