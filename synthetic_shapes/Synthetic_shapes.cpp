@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace Synthetic_shapes {
@@ -487,6 +489,31 @@ Labeled_shape union_of_parts(const std::string& name, std::vector<Mesh> parts,
   return shape;
 }
 
+Mesh difference(Mesh solid, Mesh hole)
+{
+  Mesh result;
+  add_part_map(result, 0);  // in_canonical_order keeps the parts
+  if (!PMP::corefine_and_compute_difference(solid, hole, result))
+    throw std::runtime_error("difference: corefinement failed");
+  Mesh ordered = in_canonical_order(result);
+  // no part yet: union_of_parts gives it one
+  Part_map parts = ordered.property_map<face_descriptor, std::size_t>(part_property_name()).first;
+  ordered.remove_property_map(parts);
+  return ordered;
+}
+
+Mesh box(const Point_3& center, double along_x, double along_y, double along_z)
+{
+  // Edges around of about a twentieth of the longer side, sixteen at least; a rectangle
+  // swept along z has its width along y and its height along x.
+  const double edge = std::max(along_x, along_y) / 20.;
+  const double perimeter = 2. * (along_x + along_y);
+  Sweep_options options;
+  options.vertices_around = std::max<std::size_t>(16, std::size_t(std::lround(perimeter / edge)));
+  const Vector_3 half(0, 0, along_z / 2.);
+  return sweep(rectangle(along_y, along_x), straight_axis(center - half, center + half), options);
+}
+
 // -- The catalogue ---------------------------------------------------------------------
 
 namespace {
@@ -689,6 +716,126 @@ const std::vector<Catalogue_entry>& catalogue_entries()
       {"table", table},
   };
   return entries;
+}
+
+// -- The catalogue of proportions -------------------------------------------------------
+
+namespace {
+
+// `prefix` and the dimensions in thousandths of the unit, three digits each.
+std::string named(const std::string& prefix, std::initializer_list<double> dimensions)
+{
+  std::string name = prefix;
+  for (double dimension : dimensions) {
+    const std::string digits = std::to_string(std::lround(dimension * 1000.));
+    name += "_" + std::string(digits.size() < 3 ? 3 - digits.size() : 0, '0') + digits;
+  }
+  return name;
+}
+
+// A cup of outer radius 0.2 and height 0.6 whose wall and bottom are `wall` thick, with
+// a handle whose ends sit in the middle of the wall.
+Labeled_shape cup(const std::string& name, double wall)
+{
+  const double outer = 0.2, handle_radius = 0.15;
+  Mesh body = difference(tube(Point_3(0, 0, 0), Point_3(0, 0, 0.6), outer, 48),
+                         tube(Point_3(0, 0, wall), Point_3(0, 0, 0.7), outer - wall, 48));
+  const double end_angle = std::acos(-(wall / 2.) / handle_radius);
+  Mesh handle = sweep(circle(0.03),
+                      circular_arc_axis(Point_3(outer, 0, 0.3), handle_radius, Vector_3(1, 0, 0),
+                                        Vector_3(0, 0, 1), -end_angle, end_angle),
+                      around(24));
+  return union_of_parts(name, {std::move(body), std::move(handle)}, {"body", "handle"});
+}
+
+// A pipe of outer radius 0.15 and length 1, open at both ends.
+Labeled_shape pipe(const std::string& name, double wall)
+{
+  const double outer = 0.15;
+  Labeled_shape shape = single_part(name,
+                                    difference(tube(Point_3(0, 0, 0), Point_3(0, 0, 1), outer, 48),
+                                               tube(Point_3(0, 0, -0.1), Point_3(0, 0, 1.1), outer - wall, 48)));
+  shape.part_axes = {{Point_3(0, 0, 0), Point_3(0, 0, 1)}};
+  return shape;
+}
+
+// A rod of radius `radius` standing 0.5 high on a drum of radius 0.35 and height 0.25.
+Labeled_shape rod_on_drum(const std::string& name, double radius)
+{
+  return union_of_parts(name,
+                        {tube(Point_3(0, 0, 0), Point_3(0, 0, 0.25), 0.35, 96),
+                         tube(Point_3(0, 0, 0.15), Point_3(0, 0, 0.75), radius, 24)},
+                        {"drum", "rod"});
+}
+
+// A peg of radius `radius` standing 0.3 high, off centre, on a 1 x 0.6 x 0.04 plate.
+Labeled_shape peg_on_plate(const std::string& name, double radius)
+{
+  return union_of_parts(name,
+                        {box(Point_3(0, 0, 0.02), 1.0, 0.6, 0.04),
+                         tube(Point_3(0.2, 0.1, 0.01), Point_3(0.2, 0.1, 0.35), radius, 24)},
+                        {"plate", "peg"});
+}
+
+// A 0.5 x 0.4 blade `thickness` thick with a handle of radius 0.04 in its plane.
+Labeled_shape paddle(const std::string& name, double thickness)
+{
+  return union_of_parts(name,
+                        {box(Point_3(0, 0, 0), 0.5, 0.4, thickness),
+                         tube(Point_3(0.2, 0, 0), Point_3(0.65, 0, 0), 0.04, 24)},
+                        {"blade", "handle"});
+}
+
+// A body along x (an elliptic tube 0.3 high and 0.16 wide, length 1) with a dorsal fin
+// and two side fins `thickness` thick, reaching `span` out of the body.
+Labeled_shape finned_body(const std::string& name, double thickness, double span)
+{
+  const double half_height = 0.15, half_width = 0.08, sunk = 0.05;
+  std::vector<Mesh> parts;
+  parts.push_back(sweep(ellipse(half_height, half_width), straight_axis(Point_3(-0.5, 0, 0), Point_3(0.5, 0, 0)),
+                        around(48)));
+  const double dorsal_bottom = half_height - sunk, dorsal_top = half_height + span;
+  parts.push_back(box(Point_3(0, 0, (dorsal_bottom + dorsal_top) / 2.), 0.3, thickness, dorsal_top - dorsal_bottom));
+  const double side_inner = half_width - sunk / 2., side_outer = half_width + span;
+  for (double sign : {1., -1.})
+    parts.push_back(box(Point_3(0.15, sign * (side_inner + side_outer) / 2., 0), 0.2, side_outer - side_inner,
+                        thickness));
+  return union_of_parts(name, std::move(parts),
+                        {"body", "dorsal_fin", "left_fin", "right_fin"});
+}
+
+}  // namespace
+
+const std::vector<Catalogue_entry>& proportions_catalogue_entries()
+{
+  static const std::vector<Catalogue_entry> entries = [] {
+    std::vector<Catalogue_entry> all;
+    for (double wall : {0.02, 0.06, 0.12})
+      all.push_back({named("cup_wall", {wall}), [wall] { return cup(named("cup_wall", {wall}), wall); }});
+    for (double wall : {0.02, 0.06})
+      all.push_back({named("pipe_wall", {wall}), [wall] { return pipe(named("pipe_wall", {wall}), wall); }});
+    for (double radius : {0.02, 0.04, 0.08})
+      all.push_back({named("rod_on_drum", {radius}),
+                     [radius] { return rod_on_drum(named("rod_on_drum", {radius}), radius); }});
+    for (double radius : {0.02, 0.05})
+      all.push_back({named("peg_on_plate", {radius}),
+                     [radius] { return peg_on_plate(named("peg_on_plate", {radius}), radius); }});
+    for (double thickness : {0.03, 0.08})
+      all.push_back({named("paddle", {thickness}), [thickness] { return paddle(named("paddle", {thickness}), thickness); }});
+    for (const auto& [thickness, span] : std::vector<std::pair<double, double>>{{0.015, 0.15}, {0.015, 0.3}, {0.04, 0.2}}) {
+      const std::string name = named("finned_body", {thickness, span});
+      all.push_back({name, [name, thickness = thickness, span = span] { return finned_body(name, thickness, span); }});
+    }
+    return all;
+  }();
+  return entries;
+}
+
+std::vector<Labeled_shape> proportions_catalogue()
+{
+  std::vector<Labeled_shape> shapes;
+  for (const Catalogue_entry& entry : proportions_catalogue_entries()) shapes.push_back(entry.make());
+  return shapes;
 }
 
 std::vector<std::string> catalogue_names()

@@ -122,6 +122,14 @@ Labeled_shape single_part(const std::string& name, Mesh mesh);
 Labeled_shape union_of_parts(const std::string& name, std::vector<Mesh> parts,
                              std::vector<std::string> part_names);
 
+/// The closed mesh `solid` with the closed mesh `hole` taken away, by corefinement.
+/// Throws `std::runtime_error` if CGAL cannot compute the difference.
+Mesh difference(Mesh solid, Mesh hole);
+
+/// A box of the given extents along x, y and z centred on `center`, its faces
+/// triangulated finely enough to be sliced (a rectangle swept along z).
+Mesh box(const Point_3& center, double along_x, double along_y, double along_z);
+
 // -- The catalogue -------------------------------------------------------------------
 // Sizes: every shape fits in a box of diagonal about 1 to 3; none is normalized.
 
@@ -151,6 +159,19 @@ struct Catalogue_entry
 
 /// The catalogue, in the order above (the bent tube at 90 degrees).
 const std::vector<Catalogue_entry>& catalogue_entries();
+/// The shapes of the cases the catalogue lacks, each at several sizes and proportions, so
+/// that a mechanism tuned to one of them shows up as failing on its neighbours:
+/// - `cup_wall_*`: a hollow cup with a handle, walls from thin to thick (2 parts);
+/// - `pipe_wall_*`: a hollow pipe open at both ends (1 part: both walls are one cylinder);
+/// - `rod_on_drum_*`: a thin rod standing on a wide, short drum (2 parts);
+/// - `peg_on_plate_*`: a thin peg standing on a flat plate (2 parts);
+/// - `paddle_*`: a flat blade with a handle in its plane (2 parts);
+/// - `finned_body_*`: an elongated body with a dorsal fin and two side fins (4 parts).
+/// Their names end with the varied dimension in thousandths of the unit.
+const std::vector<Catalogue_entry>& proportions_catalogue_entries();
+/// Every shape of `proportions_catalogue_entries()`, made.
+std::vector<Labeled_shape> proportions_catalogue();
+
 /// The names of the catalogue's shapes, in order.
 std::vector<std::string> catalogue_names();
 /// Every shape of the catalogue, made.

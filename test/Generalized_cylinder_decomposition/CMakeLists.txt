@@ -27,6 +27,10 @@ endif()
 # The manual's table of unusual input: the reader and repair, the decomposition, and the
 # exit code of the decompose_mesh example, when it is built.
 gcd_add_test(test_unusual_input)
+if(GCD_SANITIZE)
+  # a tenth of the million faces and of the hundred thousand components
+  target_compile_definitions(test_unusual_input PRIVATE GCD_REDUCED_SUITE)
+endif()
 target_compile_definitions(test_unusual_input PRIVATE
                            GCD_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/test/fuzz/regressions")
 if(TARGET decompose_mesh)

@@ -160,6 +160,32 @@ TEST(Decomposition, SyntheticShapesGetTheirPartCountsWithEveryFaceInOnePart)
   EXPECT_LE(mean_error, 0.05);
 }
 
+// The shapes of the cases issue 13 is about (hollow parts, thin parts on wide or flat
+// ones, flat parts with attachments, bodies with fins), at several proportions each: the
+// table of how far the decomposition is from their ground truth. The part counts are
+// not asserted: several are wrong today, and the table is how that is measured; the
+// contract of the result is. Left to the optimized build (about a minute there).
+#ifndef GCD_REDUCED_SUITE
+TEST(Decomposition, ProportionsCatalogueTable)
+{
+  std::size_t exact = 0;
+  double error_sum = 0.;
+  const std::vector<Synthetic_shapes::Labeled_shape> catalogue = Synthetic_shapes::proportions_catalogue();
+  std::printf("| shape | faces | expected parts | found | 1 - Rand index | seconds |\n| --- | --- | --- | --- | --- | --- |\n");
+  for (const auto& shape : catalogue) {
+    const Decomposed d = decompose(shape.mesh);
+    expect_every_face_in_one_part(shape, d);
+    const double error = Segmentation_metrics::rand_index_error(d.labels, ground_truth(shape));
+    exact += d.parts == shape.expected_parts ? 1 : 0;
+    error_sum += error;
+    std::printf("| %s | %zu | %zu | %zu | %.4f | %.2f |\n", shape.name.c_str(), std::size_t(num_faces(shape.mesh)),
+                shape.expected_parts, d.parts, error, d.statistics.total_seconds);
+  }
+  std::printf("exact part count: %zu of %zu, mean 1 - Rand index %.4f\n", exact, catalogue.size(),
+              error_sum / double(catalogue.size()));
+}
+#endif
+
 TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
 {
   for (const auto& shape : shapes()) {

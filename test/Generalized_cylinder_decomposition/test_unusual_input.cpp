@@ -647,14 +647,23 @@ TEST(UnusualInput, OpenSurfaces)
 
 // -- Size ----------------------------------------------------------------------------------
 
+// The sizes of the two tests below are what the optimized build checks; under the
+// sanitizers, whose checks do not depend on the size, they are a tenth of it (the two took
+// 290 s of the sanitizers' 782 s at full size).
+#ifdef GCD_REDUCED_SUITE
+constexpr std::size_t size_divisor = 10;
+#else
+constexpr std::size_t size_divisor = 1;
+#endif
+
 TEST(UnusualInput, AMillionFaces)
 {
   Synthetic_shapes::Sweep_options options;
   options.vertices_around = 500;
-  options.rings_along = 1001;
+  options.rings_along = 1000 / size_divisor + 1;
   const Mesh big = Synthetic_shapes::sweep(Synthetic_shapes::circle(0.1),
                                            Synthetic_shapes::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), options);
-  ASSERT_GE(num_faces(big), 1000000u);
+  ASSERT_GE(num_faces(big), 1000000u / size_divisor);
   // 100 samples, not 500: the size of the mesh is what is tested, and the default takes
   // 100 s and 5.4 GB here (see the manual's table)
   const Decomposed d = decompose(big, 100);
@@ -666,7 +675,7 @@ TEST(UnusualInput, AHundredThousandTinyComponents)
 {
   std::vector<Point_3> points;
   Polygons polygons;
-  for (std::size_t k = 0; k < 100000; ++k) {
+  for (std::size_t k = 0; k < 100000 / size_divisor; ++k) {
     const double x = double(k % 100), y = double((k / 100) % 100), z = double(k / 10000);
     for (const Point_3& p : tetrahedron_points()) points.push_back(Point_3(p.x() * 0.01 + x, p.y() * 0.01 + y, p.z() * 0.01 + z));
     for (const auto& t : tetrahedron_triangles(4 * k)) polygons.push_back(t);

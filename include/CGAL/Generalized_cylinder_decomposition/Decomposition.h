@@ -56,7 +56,8 @@ struct Pipeline_parameters
   unsigned int random_seed = 1;
   /// the distance between the dense sections of merged cylinders, in normalized units. A
   /// fixed value, coarser than the measure's own profile spacing: merging measures every
-  /// pair it tries, and a merged cylinder is as dense as its sections are.
+  /// pair it tries, and a merged cylinder is as dense as its sections are. Half of it
+  /// doubled the time and lost 0.002 of 1 - Rand index on the PSB models (benchmark/README.md).
   double section_spacing = 0.02;
   /// two merged cylinders cover the same faces when each overlaps the other on this
   /// share of its area (see take_cheaper_of_same_cover)
