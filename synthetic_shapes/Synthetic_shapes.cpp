@@ -492,7 +492,9 @@ Labeled_shape union_of_parts(const std::string& name, std::vector<Mesh> parts,
 Mesh difference(Mesh solid, Mesh hole)
 {
   Mesh result;
-  add_part_map(result, 0);  // in_canonical_order keeps the parts
+  // in_canonical_order reads the parts; the map must be there before the corefinement,
+  // which triangulates a few faces of cup_wall_060 and pipe_wall_020 differently without it
+  add_part_map(result, 0);
   if (!PMP::corefine_and_compute_difference(solid, hole, result))
     throw std::runtime_error("difference: corefinement failed");
   Mesh ordered = in_canonical_order(result);
@@ -722,6 +724,14 @@ const std::vector<Catalogue_entry>& catalogue_entries()
 
 namespace {
 
+// Every shape of `entries`, made.
+std::vector<Labeled_shape> made(const std::vector<Catalogue_entry>& entries)
+{
+  std::vector<Labeled_shape> shapes;
+  for (const Catalogue_entry& entry : entries) shapes.push_back(entry.make());
+  return shapes;
+}
+
 // `prefix` and the dimensions in thousandths of the unit, three digits each.
 std::string named(const std::string& prefix, std::initializer_list<double> dimensions)
 {
@@ -831,12 +841,7 @@ const std::vector<Catalogue_entry>& proportions_catalogue_entries()
   return entries;
 }
 
-std::vector<Labeled_shape> proportions_catalogue()
-{
-  std::vector<Labeled_shape> shapes;
-  for (const Catalogue_entry& entry : proportions_catalogue_entries()) shapes.push_back(entry.make());
-  return shapes;
-}
+std::vector<Labeled_shape> proportions_catalogue() { return made(proportions_catalogue_entries()); }
 
 std::vector<std::string> catalogue_names()
 {
@@ -845,11 +850,6 @@ std::vector<std::string> catalogue_names()
   return names;
 }
 
-std::vector<Labeled_shape> catalogue()
-{
-  std::vector<Labeled_shape> shapes;
-  for (const Catalogue_entry& entry : catalogue_entries()) shapes.push_back(entry.make());
-  return shapes;
-}
+std::vector<Labeled_shape> catalogue() { return made(catalogue_entries()); }
 
 }  // namespace Synthetic_shapes

@@ -27,6 +27,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <iterator>
 #include <map>
 #include <set>
@@ -127,24 +128,37 @@ void expect_every_face_in_one_part(const Synthetic_shapes::Labeled_shape& shape,
   EXPECT_TRUE(d.statistics.proven_optimal) << shape.name;
 }
 
+void print_table_header()
+{
+  std::printf("| shape | faces | expected parts | found | 1 - Rand index | #lc | #nc | blocks | joints | #cc | seconds |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+}
+
+// Decomposes `shape` at the defaults, checks the result's contract and prints its row of
+// the synthetic table; returns the decomposition and its 1 - Rand index.
+std::pair<Decomposed, double> decompose_into_table(const Synthetic_shapes::Labeled_shape& shape)
+{
+  Decomposed d = decompose(shape.mesh);
+  expect_every_face_in_one_part(shape, d);
+  const double error = Segmentation_metrics::rand_index_error(d.labels, ground_truth(shape));
+  const auto& s = d.statistics;
+  std::printf("| %s | %zu | %zu | %zu | %.4f | %zu | %zu | %zu | %zu | %zu | %.2f |\n", shape.name.c_str(),
+              std::size_t(num_faces(shape.mesh)), shape.expected_parts, d.parts, error, s.local_cylinders,
+              s.non_local_cylinders, s.building_blocks, s.joints, s.candidate_cylinders, s.total_seconds);
+  return {std::move(d), error};
+}
+
 }  // namespace
 
 TEST(Decomposition, SyntheticShapesGetTheirPartCountsWithEveryFaceInOnePart)
 {
   std::size_t exact = 0;
   double error_sum = 0.;
-  std::printf("| shape | faces | expected parts | found | 1 - Rand index | #lc | #nc | blocks | joints | #cc | seconds |\n");
-  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  print_table_header();
   for (const auto& shape : shapes()) {
-    const Decomposed d = decompose(shape.mesh);
-    expect_every_face_in_one_part(shape, d);
-    const double error = Segmentation_metrics::rand_index_error(d.labels, ground_truth(shape));
+    const auto [d, error] = decompose_into_table(shape);
     exact += d.parts == shape.expected_parts ? 1 : 0;
     error_sum += error;
-    const auto& s = d.statistics;
-    std::printf("| %s | %zu | %zu | %zu | %.4f | %zu | %zu | %zu | %zu | %zu | %.2f |\n", shape.name.c_str(),
-                std::size_t(num_faces(shape.mesh)), shape.expected_parts, d.parts, error, s.local_cylinders,
-                s.non_local_cylinders, s.building_blocks, s.joints, s.candidate_cylinders, s.total_seconds);
     if (shape.name == "four_legged_animal") {
       EXPECT_GE(d.parts + 1, shape.expected_parts);
       EXPECT_LE(d.parts, shape.expected_parts + 1);
@@ -171,15 +185,11 @@ TEST(Decomposition, ProportionsCatalogueTable)
   std::size_t exact = 0;
   double error_sum = 0.;
   const std::vector<Synthetic_shapes::Labeled_shape> catalogue = Synthetic_shapes::proportions_catalogue();
-  std::printf("| shape | faces | expected parts | found | 1 - Rand index | seconds |\n| --- | --- | --- | --- | --- | --- |\n");
+  print_table_header();
   for (const auto& shape : catalogue) {
-    const Decomposed d = decompose(shape.mesh);
-    expect_every_face_in_one_part(shape, d);
-    const double error = Segmentation_metrics::rand_index_error(d.labels, ground_truth(shape));
+    const auto [d, error] = decompose_into_table(shape);
     exact += d.parts == shape.expected_parts ? 1 : 0;
     error_sum += error;
-    std::printf("| %s | %zu | %zu | %zu | %.4f | %.2f |\n", shape.name.c_str(), std::size_t(num_faces(shape.mesh)),
-                shape.expected_parts, d.parts, error, d.statistics.total_seconds);
   }
   std::printf("exact part count: %zu of %zu, mean 1 - Rand index %.4f\n", exact, catalogue.size(),
               error_sum / double(catalogue.size()));
