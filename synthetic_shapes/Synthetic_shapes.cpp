@@ -492,8 +492,10 @@ Labeled_shape union_of_parts(const std::string& name, std::vector<Mesh> parts,
 Mesh difference(Mesh solid, Mesh hole)
 {
   Mesh result;
-  // in_canonical_order reads the parts; the map must be there before the corefinement,
-  // which triangulates a few faces of cup_wall_060 and pipe_wall_020 differently without it
+  // in_canonical_order reads the parts. Added after the corefinement instead, a few
+  // faces of pipe_wall_020 came out triangulated otherwise: CGAL 5.5's corefinement of
+  // these shapes depends on more than its input (cup_wall_060 changed with nothing but
+  // the allocations made before it), which the canonical order cannot undo.
   add_part_map(result, 0);
   if (!PMP::corefine_and_compute_difference(solid, hole, result))
     throw std::runtime_error("difference: corefinement failed");
