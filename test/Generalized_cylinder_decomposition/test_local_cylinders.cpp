@@ -124,6 +124,33 @@ TEST(Surface_samples, AreDeterministicSpreadAndOnTheirFaces)
   EXPECT_GT(spread, 5. * unspread);
 }
 
+// Where a face's halfedge loop starts is the data structure's choice (copy_face_graph
+// does not keep it), not the shape's: the samples and the local cylinders must not
+// change with it, to the last bit.
+TEST(Local_cylinders, DoNotDependOnWhereEachFaceLoopStarts)
+{
+  const Mesh mesh = Synthetic_shapes::t_junction().mesh;
+  Mesh turned = mesh;
+  std::size_t i = 0;
+  for (auto f : faces(turned)) {
+    const auto h = halfedge(f, turned);
+    set_halfedge(f, i % 3 == 0 ? h : i % 3 == 1 ? next(h, turned) : prev(h, turned), turned);
+    ++i;
+  }
+  const Stage a = run_stage(mesh, 200), b = run_stage(turned, 200);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    EXPECT_EQ(a.samples[k].point, b.samples[k].point) << "sample " << k;
+    EXPECT_EQ(a.samples[k].face, b.samples[k].face) << "sample " << k;
+  }
+  ASSERT_EQ(a.cylinders.size(), b.cylinders.size());
+  for (std::size_t k = 0; k < a.cylinders.size(); ++k) {
+    EXPECT_EQ(a.cylinders[k].sample, b.cylinders[k].sample);
+    EXPECT_EQ(a.cylinders[k].evaluation.cylindricity, b.cylinders[k].evaluation.cylindricity);
+    EXPECT_EQ(a.cylinders[k].faces, b.cylinders[k].faces);
+  }
+}
+
 TEST(Local_cylinders, StraightCylindersInSeveralOrientations)
 {
   const std::vector<Vector_3> axes = {Vector_3(0, 0, 1), Vector_3(1, 1, 1), Vector_3(1, -2, 0.5)};

@@ -16,6 +16,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -26,13 +27,19 @@ namespace CGAL {
 namespace Generalized_cylinder_decomposition {
 namespace internal {
 
+// The points of a face, in its orientation, starting at the lexicographically smallest.
+// Not at `halfedge(f)`: two copies of a mesh whose halfedge loops start at different
+// vertices (as `copy_face_graph` leaves them) then get the same areas, normals, centroids
+// and samples to the last bit, and so the same decomposition.
 template <class TriangleMesh, class VertexPointMap>
 std::array<Vec3, 3> face_points(typename boost::graph_traits<TriangleMesh>::face_descriptor f,
                                 const TriangleMesh& tm, const VertexPointMap& vpm)
 {
   const auto h = halfedge(f, tm);
-  return {to_array(get(vpm, source(h, tm))), to_array(get(vpm, target(h, tm))),
-          to_array(get(vpm, target(next(h, tm), tm)))};
+  const std::array<Vec3, 3> p = {to_array(get(vpm, source(h, tm))), to_array(get(vpm, target(h, tm))),
+                                 to_array(get(vpm, target(next(h, tm), tm)))};
+  const std::size_t first = static_cast<std::size_t>(std::min_element(p.begin(), p.end()) - p.begin());
+  return {p[first], p[(first + 1) % 3], p[(first + 2) % 3]};
 }
 
 inline Vec3 triangle_normal(const std::array<Vec3, 3>& p)

@@ -37,7 +37,7 @@ struct Surface_sample
 {
   Vec3 point;
   FaceDescriptor face;
-  std::array<double, 3> barycentric;  // weights of the face's vertices, in halfedge order
+  std::array<double, 3> barycentric;  // weights of the face's points, in the order of face_points()
   Vec3 normal;                        // unit normal of the face
 };
 
