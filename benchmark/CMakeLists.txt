@@ -3,7 +3,7 @@
 function(gcd_add_benchmark name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Generalized_cylinder_decomposition gcd_synthetic_shapes
-                                        gcd_warnings benchmark::benchmark)
+                                        gcd_default_decomposition gcd_warnings benchmark::benchmark)
 endfunction()
 
 gcd_add_benchmark(benchmark_profile_slicer)
@@ -29,12 +29,14 @@ target_compile_options(benchmark_applications PRIVATE -Wno-maybe-uninitialized)
 
 # The applications on one mesh beside their peers, one CSV line (scripts/applications_suite.sh).
 add_executable(applications_suite applications_suite.cpp)
-target_link_libraries(applications_suite PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
+target_link_libraries(applications_suite PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition
+                      gcd_warnings)
 target_compile_options(applications_suite PRIVATE -Wno-maybe-uninitialized)
 
 # The data-set runner (not a Google Benchmark): every model, every method, in child processes.
 add_executable(psb_benchmark psb_benchmark.cpp)
-target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
+target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition
+                      gcd_warnings)
 target_compile_options(psb_benchmark PRIVATE -Wno-maybe-uninitialized)
 
 # The report generator, on a run made by hand; Debian's Python with python3-matplotlib
@@ -44,8 +46,10 @@ add_test(NAME report_generator
 
 # How soon a run stops when its callback returns false, stage by stage, on one mesh.
 add_executable(cancel_latency cancel_latency.cpp)
-target_link_libraries(cancel_latency PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
+target_link_libraries(cancel_latency PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition
+                      gcd_warnings)
 
 # The labels of meshes on a given number of threads (scripts/check_determinism.sh).
 add_executable(determinism_check determinism_check.cpp)
-target_link_libraries(determinism_check PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings)
+target_link_libraries(determinism_check PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition
+                      gcd_warnings)

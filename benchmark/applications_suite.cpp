@@ -16,6 +16,7 @@
 // the mean distance from it to the mesh vertices it stands for (1 in the middle of a
 // round tube, 0 on the surface), averaged over the mesh vertices.
 
+#include "Default_decomposition.h"
 #include <CGAL/Generalized_cylinder_decomposition/Curve_skeleton.h>
 #include <CGAL/Generalized_cylinder_decomposition/IO/read_and_repair_mesh.h>
 #include <CGAL/Generalized_cylinder_decomposition/approximate_shape.h>

@@ -9,6 +9,7 @@
 // - the skeleton+profile approximation with 50 profile curves and 500 control points,
 //   beside CGAL's variational shape approximation with 100 proxies.
 
+#include "Default_decomposition.h"
 #include "Psb_models.h"
 
 #include <CGAL/Generalized_cylinder_decomposition/approximate_shape.h>

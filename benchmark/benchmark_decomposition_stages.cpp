@@ -8,6 +8,7 @@
 // timed alone: the stages before it run with the clock paused, so that each benchmark
 // says what one stage costs on one model, at the paper's defaults.
 
+#include "Default_decomposition.h"
 #include "Psb_models.h"
 
 #include <CGAL/generalized_cylinder_decomposition.h>
@@ -32,7 +33,7 @@ namespace {
 namespace GCD = CGAL::Generalized_cylinder_decomposition;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using Pipeline = GCD::Decomposition<Mesh>;
+using Pipeline = Default_decomposition::Decomposition<>;
 
 const Mesh& model(int id) { return Psb_models::model<Mesh>(id); }
 

@@ -9,6 +9,7 @@
 // to the function's return. Prints the longest times between two calls of the whole run
 // (and the fractions they were between) and one line per stage.
 
+#include "Default_decomposition.h"
 #include <CGAL/generalized_cylinder_decomposition.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

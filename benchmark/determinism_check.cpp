@@ -7,6 +7,7 @@
 // Writes OUT_DIR/NAME.seg for each MESH (NAME: the file name without its extension), the
 // part of each face on its own line, as decompose_mesh does with the package's defaults.
 
+#include "Default_decomposition.h"
 #include <CGAL/generalized_cylinder_decomposition.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

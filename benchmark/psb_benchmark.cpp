@@ -22,6 +22,7 @@
 // the benchmark's metrics against each model's human segmentations (their mean), time
 // and peak memory, DIR/per_category.csv and DIR/overall.csv (means).
 
+#include "Default_decomposition.h"
 #include "metrics/Segmentation_metrics.h"
 
 #include <CGAL/generalized_cylinder_decomposition.h>

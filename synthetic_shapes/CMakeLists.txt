@@ -3,3 +3,10 @@
 add_library(gcd_synthetic_shapes STATIC Synthetic_shapes.cpp)
 target_include_directories(gcd_synthetic_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gcd_synthetic_shapes PUBLIC CGAL::CGAL PRIVATE gcd_warnings)
+
+# The pipeline on a Surface_mesh with the default types, compiled once for the tests and
+# benchmarks (see Default_decomposition.h).
+add_library(gcd_default_decomposition STATIC Default_decomposition.cpp)
+target_include_directories(gcd_default_decomposition PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gcd_default_decomposition PUBLIC CGAL::Generalized_cylinder_decomposition
+                      PRIVATE gcd_warnings)

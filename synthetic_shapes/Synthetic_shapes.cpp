@@ -688,8 +688,9 @@ Labeled_shape table()
   parts.push_back(sweep(rectangle(1.2, 0.8), straight_axis(Point_3(0, 0, 0.7), Point_3(0, 0, 0.76)),
                         around(96)));
   // the top as a cylinder along its length, its profile the 0.8 x 0.06 rectangle: the
-  // description with the longest axis, which the description length C favours
-  axes.push_back({Point_3(-0.6, 0, 0.73), Point_3(0.6, 0, 0.73)});
+  // description with the longest axis, which the description length C favours. The
+  // rectangle's width runs along y (the frame of a vertical axis), so the length does.
+  axes.push_back({Point_3(0, -0.6, 0.73), Point_3(0, 0.6, 0.73)});
   for (double x : {0.5, -0.5})
     for (double y : {0.3, -0.3}) {
       parts.push_back(tube(Point_3(x, y, 0), Point_3(x, y, 0.73), 0.04, 16));

@@ -5,7 +5,7 @@ include(GoogleTest)
 function(gcd_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Generalized_cylinder_decomposition gcd_synthetic_shapes
-                                        gcd_warnings GTest::gtest_main)
+                                        gcd_default_decomposition gcd_warnings GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()
 

@@ -1,6 +1,7 @@
 // The paper's applications (section 6): the curve skeleton of a decomposition, the
 // skeleton+profile approximation and its errors.
 
+#include "Default_decomposition.h"
 #include <CGAL/Generalized_cylinder_decomposition/Curve_skeleton.h>
 #include <CGAL/Generalized_cylinder_decomposition/approximate_shape.h>
 #include <CGAL/Generalized_cylinder_decomposition/extract_curve_skeleton.h>

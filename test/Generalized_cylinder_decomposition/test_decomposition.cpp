@@ -2,6 +2,7 @@
 // against the greedy merging baseline, and the free function's contract: every face a
 // part, ids 0..n-1, determinism, both mesh types, the hooks, bad input.
 
+#include "Default_decomposition.h"
 #include "Synthetic_shapes.h"
 #include "../../benchmark/metrics/Segmentation_metrics.h"
 
@@ -220,7 +221,7 @@ TEST(Decomposition, ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
   std::printf("| shape | exact cover objective | parts | greedy objective | parts | greedy uncovered area |\n"
               "| --- | --- | --- | --- | --- | --- |\n");
   for (const auto& shape : shapes()) {
-    GCD::Decomposition<Mesh> pipeline(shape.mesh);
+    Default_decomposition::Decomposition<> pipeline(shape.mesh);
     pipeline.sample();
     pipeline.build_local_cylinders();
     const GI::Greedy_decomposition greedy =

@@ -2,6 +2,7 @@
 // what read_and_repair_mesh() makes of each file, what the decomposition makes of the
 // result (or of the mesh given directly), and the exit code of the decompose_mesh example.
 
+#include "Default_decomposition.h"
 #include "Synthetic_shapes.h"
 
 #include <CGAL/generalized_cylinder_decomposition.h>

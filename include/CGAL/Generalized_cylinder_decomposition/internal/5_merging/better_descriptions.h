@@ -61,7 +61,11 @@ double end_to_end(const std::vector<Dense_section<GeomTraits>>& sections)
 // the cylinder as far (90% of its end-to-end length: a description that drops sections
 // describes less of the cylinder, and costs less only for that). A merged cylinder keeps
 // the cutting planes of the cylinders it came from, tilted a little against each other;
-// the measure prices that tilt although the shape does not have it.
+// the measure prices that tilt although the shape does not have it. The axis followed
+// skips the points nearer than `spacing` to the last one kept and those that turn back
+// from it: where local cylinders of a rounded cap, each with its own direction, were
+// merged into a part, their sections' points zigzag at the cap, and resampling through
+// the zigzag would cut tilted sections again.
 template <class Slicer, class Measure, class Cylinder>
 void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cylinder, double spacing,
                      double normalization_length)
@@ -69,7 +73,13 @@ void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cyl
   using Geom_traits = typename Measure::Geom_traits;
   constexpr double minimum_span = 0.9;
   std::vector<Vec3> axis;
-  for (const auto& s : cylinder.sections) axis.push_back(section_point(s));
+  for (const auto& s : cylinder.sections) {
+    const Vec3 p = section_point(s);
+    if (!axis.empty() && norm(sub(p, axis.back())) < spacing) continue;
+    if (axis.size() >= 2 && dot(sub(p, axis.back()), sub(axis.back(), axis[axis.size() - 2])) <= 0.) continue;
+    axis.push_back(p);
+  }
+  if (axis.size() < 2) return;
   std::vector<Dense_section<Geom_traits>> sections;
   for (const Axis_sample& sample : resample_axis(axis, spacing, 3, 512, Axis_ends::on_the_ends)) {
     Dense_section<Geom_traits> section;

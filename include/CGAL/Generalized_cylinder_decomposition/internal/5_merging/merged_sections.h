@@ -36,11 +36,18 @@ std::vector<double> arc_parameters(const std::vector<Dense_section<GeomTraits>>&
 
 // The parameter of `p` along the polyline of `base`'s axis points, extended beyond both
 // ends along the end tangents, so that points past an end get parameters past it.
+// `off_axis` is how far `p` is from that extended polyline.
 template <class GeomTraits>
-double axis_parameter(const std::vector<Dense_section<GeomTraits>>& base, const std::vector<double>& t, const Vec3& p)
+double axis_parameter(const std::vector<Dense_section<GeomTraits>>& base, const std::vector<double>& t, const Vec3& p,
+                      double& off_axis)
 {
   const std::size_t n = base.size();
-  if (n == 1) return dot(sub(p, section_point(base[0])), section_direction(base[0]));
+  if (n == 1) {
+    const Vec3 d = sub(p, section_point(base[0]));
+    const double u = dot(d, section_direction(base[0]));
+    off_axis = norm(sub(d, scale(section_direction(base[0]), u)));
+    return u;
+  }
   double best_distance = std::numeric_limits<double>::infinity(), best = 0.;
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const Vec3 a = section_point(base[i]), b = section_point(base[i + 1]);
@@ -56,7 +63,49 @@ double axis_parameter(const std::vector<Dense_section<GeomTraits>>& base, const 
       best = t[i] + u * std::sqrt(length2);
     }
   }
+  off_axis = best_distance;
   return best;
+}
+
+// The mean distance of a section's profile points from its axis point.
+template <class GeomTraits>
+double profile_reach(const Dense_section<GeomTraits>& s)
+{
+  if (s.section.points.empty()) return 0.;
+  double total = 0.;
+  for (const auto& q : s.section.points) total += norm(sub(to_array(q), section_point(s)));
+  return total / double(s.section.points.size());
+}
+
+// The parameters along `base`'s axis (arc lengths `t`) of the sections of `other`, which
+// stay in their own order. A section that the base's axis passes through (nearer than
+// its profile's reach) takes the parameter of its projection; from the first one that
+// does not, outward from the section nearest the base, the sections follow at their own
+// arc length. Projecting every section would not do: past an end of a strongly bent base
+// (a helix, a handle), the nearest point of the base's axis can be on another turn, and
+// the sections of the two cylinders would then interleave out of order.
+template <class GeomTraits>
+std::vector<double> placed_parameters(const std::vector<Dense_section<GeomTraits>>& base,
+                                      const std::vector<double>& t,
+                                      const std::vector<Dense_section<GeomTraits>>& other)
+{
+  const std::size_t n = other.size();
+  std::vector<double> projected(n), distance(n);
+  for (std::size_t j = 0; j < n; ++j) projected[j] = axis_parameter(base, t, section_point(other[j]), distance[j]);
+  if (n < 2) return projected;
+  const std::size_t anchor = std::size_t(std::min_element(distance.begin(), distance.end()) - distance.begin());
+  const double along = projected[std::min(anchor + 1, n - 1)] - projected[anchor == 0 ? 0 : anchor - 1];
+  const double sense = along < 0. ? -1. : 1.;  // +1 when `other` runs the way `base` does
+  const std::vector<double> s = arc_parameters(other);
+  std::vector<double> placed(n);
+  placed[anchor] = projected[anchor];
+  for (const int step : {-1, 1})
+    for (std::size_t j = anchor; step < 0 ? j > 0 : j + 1 < n;) {
+      const std::size_t previous = j;
+      j = step < 0 ? j - 1 : j + 1;
+      placed[j] = distance[j] <= profile_reach(other[j]) ? projected[j] : placed[previous] + sense * (s[j] - s[previous]);
+    }
+  return placed;
 }
 
 // The point at `s` in [0, 1] of the cubic Hermite curve from `p0` to `p1` with unit
@@ -120,9 +169,10 @@ std::vector<Dense_section<GeomTraits>> gap_sections(const Slicer& slicer, const 
 }
 
 // The sections of `a` and `b` in one order along the axis: the longer one is the base,
-// each section of the other is placed by its parameter along the base's axis, and gaps
-// are filled along Hermite curves. Incompatible cylinders interleave sections of unlike
-// shapes and directions, which the measure then prices; no rule decides for it.
+// each section of the other is placed by its parameter along the base's axis (see
+// placed_parameters), and gaps are filled along Hermite curves. Incompatible cylinders
+// interleave sections of unlike shapes and directions, which the measure then prices;
+// no rule decides for it.
 template <class Slicer, class GeomTraits>
 std::vector<Dense_section<GeomTraits>> merged_sections(const Slicer& slicer,
                                                        const std::vector<Dense_section<GeomTraits>>& a,
@@ -135,7 +185,8 @@ std::vector<Dense_section<GeomTraits>> merged_sections(const Slicer& slicer,
   struct Placed { double t; const Dense_section<GeomTraits>* section; };
   std::vector<Placed> placed;
   for (std::size_t i = 0; i < base.size(); ++i) placed.push_back({t[i], &base[i]});
-  for (const auto& s : other) placed.push_back({axis_parameter(base, t, section_point(s)), &s});
+  const std::vector<double> other_t = placed_parameters(base, t, other);
+  for (std::size_t j = 0; j < other.size(); ++j) placed.push_back({other_t[j], &other[j]});
   std::stable_sort(placed.begin(), placed.end(), [](const Placed& x, const Placed& y) { return x.t < y.t; });
   std::vector<Dense_section<GeomTraits>> merged;
   for (std::size_t i = 0; i < placed.size(); ++i) {
