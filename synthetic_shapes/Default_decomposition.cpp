@@ -2,9 +2,9 @@
 
 template class CGAL::Generalized_cylinder_decomposition::Decomposition<
     Default_decomposition::Mesh, Default_decomposition::Kernel, Default_decomposition::Vertex_point_map,
-    CGAL::Generalized_cylinder_decomposition::Cylindricity_measure<Default_decomposition::Kernel>,
-    CGAL::Parallel_if_available_tag>;
+    Default_decomposition::Measure, CGAL::Parallel_if_available_tag>;
+#ifdef CGAL_LINKED_WITH_TBB  // without TBB, Parallel_if_available_tag is Sequential_tag
 template class CGAL::Generalized_cylinder_decomposition::Decomposition<
     Default_decomposition::Mesh, Default_decomposition::Kernel, Default_decomposition::Vertex_point_map,
-    CGAL::Generalized_cylinder_decomposition::Cylindricity_measure<Default_decomposition::Kernel>,
-    CGAL::Sequential_tag>;
+    Default_decomposition::Measure, CGAL::Sequential_tag>;
+#endif

@@ -22,23 +22,23 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 // the point map type that CGAL::generalized_cylinder_decomposition() uses by default
 using Vertex_point_map = boost::property_map<Mesh, CGAL::vertex_point_t>::const_type;
 
+using Measure = CGAL::Generalized_cylinder_decomposition::Cylindricity_measure<Kernel>;
+
 // the type CGAL::generalized_cylinder_decomposition<ConcurrencyTag>() runs on a `Mesh`
 // with the default named parameters
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag>
 using Decomposition =
-    CGAL::Generalized_cylinder_decomposition::Decomposition<Mesh, Kernel, Vertex_point_map,
-                                                            CGAL::Generalized_cylinder_decomposition::Cylindricity_measure<Kernel>,
-                                                            ConcurrencyTag>;
+    CGAL::Generalized_cylinder_decomposition::Decomposition<Mesh, Kernel, Vertex_point_map, Measure, ConcurrencyTag>;
 
 }  // namespace Default_decomposition
 
 extern template class CGAL::Generalized_cylinder_decomposition::Decomposition<
     Default_decomposition::Mesh, Default_decomposition::Kernel, Default_decomposition::Vertex_point_map,
-    CGAL::Generalized_cylinder_decomposition::Cylindricity_measure<Default_decomposition::Kernel>,
-    CGAL::Parallel_if_available_tag>;
+    Default_decomposition::Measure, CGAL::Parallel_if_available_tag>;
+#ifdef CGAL_LINKED_WITH_TBB  // without TBB, Parallel_if_available_tag is Sequential_tag
 extern template class CGAL::Generalized_cylinder_decomposition::Decomposition<
     Default_decomposition::Mesh, Default_decomposition::Kernel, Default_decomposition::Vertex_point_map,
-    CGAL::Generalized_cylinder_decomposition::Cylindricity_measure<Default_decomposition::Kernel>,
-    CGAL::Sequential_tag>;
+    Default_decomposition::Measure, CGAL::Sequential_tag>;
+#endif
 
 #endif  // GCD_DEFAULT_DECOMPOSITION_H

@@ -77,13 +77,13 @@ double profile_reach(const Dense_section<GeomTraits>& s)
   return total / double(s.section.points.size());
 }
 
-// The parameters along `base`'s axis (arc lengths `t`) of the sections of `other`, which
-// stay in their own order. A section that the base's axis passes through (nearer than
-// its profile's reach) takes the parameter of its projection; from the first one that
-// does not, outward from the section nearest the base, the sections follow at their own
-// arc length. Projecting every section would not do: past an end of a strongly bent base
-// (a helix, a handle), the nearest point of the base's axis can be on another turn, and
-// the sections of the two cylinders would then interleave out of order.
+// The parameters along `base`'s axis (arc lengths `t`) of the sections of `other`. A
+// section that the base's axis passes through (nearer than its profile's reach) takes
+// the parameter of its projection; one that it does not follows its neighbour on the way
+// out from the section nearest the base, at its own arc length from it. Projecting every
+// section would not do: past an end of a strongly bent base (a helix, a handle), the
+// nearest point of the base's axis can be on another turn, and the sections of the two
+// cylinders would then interleave out of order.
 template <class GeomTraits>
 std::vector<double> placed_parameters(const std::vector<Dense_section<GeomTraits>>& base,
                                       const std::vector<double>& t,
@@ -99,11 +99,12 @@ std::vector<double> placed_parameters(const std::vector<Dense_section<GeomTraits
   const std::vector<double> s = arc_parameters(other);
   std::vector<double> placed(n);
   placed[anchor] = projected[anchor];
-  for (const int step : {-1, 1})
+  for (const int step : {-1, 1})  // backward from the anchor, then forward
     for (std::size_t j = anchor; step < 0 ? j > 0 : j + 1 < n;) {
       const std::size_t previous = j;
       j = step < 0 ? j - 1 : j + 1;
-      placed[j] = distance[j] <= profile_reach(other[j]) ? projected[j] : placed[previous] + sense * (s[j] - s[previous]);
+      const bool on_base = distance[j] <= profile_reach(other[j]);
+      placed[j] = on_base ? projected[j] : placed[previous] + sense * (s[j] - s[previous]);
     }
   return placed;
 }
