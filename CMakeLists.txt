@@ -22,6 +22,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 # CGAL's own configuration checks the build type; it must not override ours.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+# -O2 instead of CMake's default -O3 for Release (a flag given on the command line is
+# kept): the pipeline runs as fast (19 PSB models: 39.2 s at -O2, 41.5 s at -O3, the same
+# labels) and compiles a third faster (decompose_mesh.cpp: 68 s against 101 s).
+if(CMAKE_CXX_FLAGS_RELEASE STREQUAL "-O3 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Flags of the Release build" FORCE)
+endif()
 
 if(GCD_USE_CCACHE)
   find_program(CCACHE_PROGRAM ccache)
@@ -57,8 +63,9 @@ if(GCD_SANITIZE)
   # -g1: line tables only, enough for the sanitizers' stack traces. Full debug information
   # of CGAL's templates takes longer to compile and link: test_synthetic_shapes.cpp took
   # 51 s and 53 s with -g, 39 s and 42 s with -g1, its object 24 MB against 11 MB.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g1)
+  # At -O2 (RelWithDebInfo's): -O1 compiled test_decomposition.cpp in 200 s against 300 s,
+  # but its tests ran far longer (Approximation.OfAStraightTube...: 234 s against 83 s).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
   # With sanitizers, GCC 12 reports maybe-uninitialized values inside CGAL's own headers
   # (Epic_converter); the sanitizers themselves check what this warning guesses at.

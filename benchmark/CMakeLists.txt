@@ -49,6 +49,11 @@ add_executable(cancel_latency cancel_latency.cpp)
 target_link_libraries(cancel_latency PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition
                       gcd_warnings)
 
+# The synthetic tables of benchmark/README.md: both catalogues against their ground truth.
+add_executable(synthetic_tables synthetic_tables.cpp)
+target_link_libraries(synthetic_tables PRIVATE CGAL::Generalized_cylinder_decomposition gcd_synthetic_shapes
+                      gcd_default_decomposition gcd_warnings)
+
 # The labels of meshes on a given number of threads (scripts/check_determinism.sh).
 add_executable(determinism_check determinism_check.cpp)
 target_link_libraries(determinism_check PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition

@@ -3,6 +3,11 @@
 add_library(gcd_synthetic_shapes STATIC Synthetic_shapes.cpp)
 target_include_directories(gcd_synthetic_shapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gcd_synthetic_shapes PUBLIC CGAL::CGAL PRIVATE gcd_warnings)
+if(GCD_SANITIZE)
+  # The shapes are the tests' input, not the package: built without the sanitizers, which
+  # made CGAL's corefinement the slowest object of that build.
+  target_compile_options(gcd_synthetic_shapes PRIVATE -fno-sanitize=all)
+endif()
 
 # The pipeline on a Surface_mesh with the default types, compiled once for the tests and
 # benchmarks (see Default_decomposition.h).

@@ -303,8 +303,12 @@ TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTi
   const Mesh tube = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)));
   const GCD::Approximation_errors same = CGAL::measure_approximation_errors(tube, tube, error_samples);
   EXPECT_NEAR(same.hausdorff, 0., 1e-3);
+  // "every time": measured again, the same; left to the optimized build, since the
+  // sanitizers check the same code in the first measurement (the test took 101 s there)
+#ifndef GCD_REDUCED_SUITE
   const GCD::Approximation_errors again = CGAL::measure_approximation_errors(tube, tube, error_samples);
   EXPECT_EQ(same.mean_original_to_approximation, again.mean_original_to_approximation);
+#endif
   EXPECT_NEAR(same.mean_original_to_approximation, 0., 1e-6);
   EXPECT_NEAR(same.mean_approximation_to_original, 0., 1e-6);
 
@@ -313,10 +317,12 @@ TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTi
   const Mesh inner = S::sweep(S::circle(0.1), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
   const Mesh outer = S::sweep(S::circle(0.105), S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
   const GCD::Approximation_errors wider = CGAL::measure_approximation_errors(inner, outer, error_samples);
+#ifndef GCD_REDUCED_SUITE
   // the same seed, the same sample points (CGAL 5.5 draws some from its default generator)
   const GCD::Approximation_errors wider_again = CGAL::measure_approximation_errors(inner, outer, error_samples);
   EXPECT_EQ(wider.mean_original_to_approximation, wider_again.mean_original_to_approximation);
   EXPECT_EQ(wider.mean_approximation_to_original, wider_again.mean_approximation_to_original);
+#endif
   const double offset = 100. * 0.005 / diagonal_of(inner);  // in percent of the diagonal
   EXPECT_NEAR(wider.hausdorff, offset, 0.05 * offset);
   EXPECT_NEAR(wider.mean_original_to_approximation, offset, 0.05 * offset);

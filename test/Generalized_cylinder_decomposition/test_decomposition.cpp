@@ -175,28 +175,6 @@ TEST(Decomposition, SyntheticShapesGetTheirPartCountsWithEveryFaceInOnePart)
   EXPECT_LE(mean_error, 0.05);
 }
 
-// The shapes of the cases issue 13 is about (hollow parts, thin parts on wide or flat
-// ones, flat parts with attachments, bodies with fins), at several proportions each: the
-// table of how far the decomposition is from their ground truth. The part counts are
-// not asserted: several are wrong today, and the table is how that is measured; the
-// contract of the result is. Left to the optimized build (about a minute there).
-#ifndef GCD_REDUCED_SUITE
-TEST(Decomposition, ProportionsCatalogueTable)
-{
-  std::size_t exact = 0;
-  double error_sum = 0.;
-  const std::vector<Synthetic_shapes::Labeled_shape> catalogue = Synthetic_shapes::proportions_catalogue();
-  print_table_header();
-  for (const auto& shape : catalogue) {
-    const auto [d, error] = decompose_into_table(shape);
-    exact += d.parts == shape.expected_parts ? 1 : 0;
-    error_sum += error;
-  }
-  std::printf("exact part count: %zu of %zu, mean 1 - Rand index %.4f\n", exact, catalogue.size(),
-              error_sum / double(catalogue.size()));
-}
-#endif
-
 TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
 {
   for (const auto& shape : shapes()) {
@@ -211,15 +189,24 @@ TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
   }
 }
 
-// The decomposition grows cylinders as this baseline does, and a merged cylinder takes a
-// grown one's description where the two cover the same faces and the grown one is
-// simpler. That bounds nothing by construction: a grown cylinder that covers what no
-// merged one does is not a candidate, and the cover is made of blocks and joints, so the
-// test can fail.
-TEST(Decomposition, ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
+// One run of the pipeline per shape, for the two stages that have a baseline:
+// - the exact cover against the greedy merging baseline. The decomposition grows
+//   cylinders as this baseline does, and a merged cylinder takes a grown one's
+//   description where the two cover the same faces and the grown one is simpler. That
+//   bounds nothing by construction: a grown cylinder that covers what no merged one does
+//   is not a candidate, and the cover is made of blocks and joints, so the test can fail.
+// - the refined boundaries against the blocks' ones. The refinement moves the cuts to the
+//   creases where parts meet, which is where the ground truth of the shapes with
+//   junctions puts them: the part counts must not change, nor the mean 1 - Rand index
+//   over all of them get worse (the whole catalogue's: on the sanitizers' t and y alone it
+//   is not better, so it is left to the optimized build).
+TEST(Decomposition, ExactCoverAndRefinedBoundariesDoAtLeastAsWellAsTheirBaselines)
 {
-  std::printf("| shape | exact cover objective | parts | greedy objective | parts | greedy uncovered area |\n"
-              "| --- | --- | --- | --- | --- | --- |\n");
+  std::printf("| shape | exact cover objective | parts | greedy objective | parts | greedy uncovered area |"
+              " 1 - RI refined | 1 - RI at the blocks |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  double refined_sum = 0., blocks_sum = 0.;
+  std::size_t with_junctions = 0;
   for (const auto& shape : shapes()) {
     Default_decomposition::Decomposition<> pipeline(shape.mesh);
     pipeline.sample();
@@ -232,41 +219,29 @@ TEST(Decomposition, ExactCoverBeatsGreedyMergingOnTheSameLocalCylinders)
     pipeline.build_blocks_and_joints();
     pipeline.build_candidates();
     const GCD::Set_cover cover = pipeline.solve(GCD::Exact_cover_solver());
-    std::printf("| %s | %.4f | %zu | %.4f | %zu | %.4f |\n", shape.name.c_str(), cover.cost, cover.sets.size(),
-                greedy.objective, greedy.part_cylindricity.size(), greedy.uncovered_share);
     EXPECT_LE(cover.cost, greedy.objective + 1e-12) << shape.name;
-  }
-}
 
-// A figure of quality, left to the optimized build: every decomposition of the
-// sanitizers' build refines its boundaries, and this test, which decomposes every
-// junction shape twice, took 125 s there.
-#ifndef GCD_REDUCED_SUITE
-// The refinement moves the cuts to the creases where parts meet, which is where the
-// ground truth of the shapes with junctions puts them: the mean 1 - Rand index over all
-// of them (the whole catalogue's: on t and y alone it is not better) must not be worse than with the boundaries of the
-// blocks, nor the part counts change.
-TEST(Decomposition, RefinedBoundariesFitTheGroundTruthAtLeastAsWell)
-{
-  double refined_sum = 0., blocks_sum = 0.;
-  std::size_t count = 0;
-  for (const auto& shape : Synthetic_shapes::catalogue()) {
+    std::vector<std::size_t> face_part;
+    auto parts = pipeline.parts(cover, face_part);
+    const std::vector<std::size_t> blocks_labels = face_part;
+    const std::size_t blocks_parts = parts.size();
+    ASSERT_TRUE(pipeline.refine_boundaries(parts, face_part));
+    EXPECT_EQ(parts.size(), blocks_parts) << shape.name;
+    const double refined_error = Segmentation_metrics::rand_index_error(face_part, ground_truth(shape));
+    const double blocks_error = Segmentation_metrics::rand_index_error(blocks_labels, ground_truth(shape));
+    std::printf("| %s | %.4f | %zu | %.4f | %zu | %.4f | %.4f | %.4f |\n", shape.name.c_str(), cover.cost,
+                cover.sets.size(), greedy.objective, greedy.part_cylindricity.size(), greedy.uncovered_share,
+                refined_error, blocks_error);
     if (shape.expected_parts < 2) continue;
-    const Decomposed refined = decompose(shape.mesh);
-    const Decomposed blocks = decompose(shape.mesh, CGAL::parameters::boundary_refinement(false));
-    const double refined_error = Segmentation_metrics::rand_index_error(refined.labels, ground_truth(shape));
-    const double blocks_error = Segmentation_metrics::rand_index_error(blocks.labels, ground_truth(shape));
-    std::printf("%s: 1 - Rand index %.4f refined, %.4f at the blocks' boundaries; %zu and %zu parts\n",
-                shape.name.c_str(), refined_error, blocks_error, refined.parts, blocks.parts);
-    EXPECT_EQ(refined.parts, blocks.parts) << shape.name;
     refined_sum += refined_error;
     blocks_sum += blocks_error;
-    ++count;
+    ++with_junctions;
   }
-  ASSERT_GT(count, 0u);
-  EXPECT_LE(refined_sum / double(count), blocks_sum / double(count));
+  ASSERT_GT(with_junctions, 0u);
+#ifndef GCD_REDUCED_SUITE
+  EXPECT_LE(refined_sum / double(with_junctions), blocks_sum / double(with_junctions));
+#endif
 }
-#endif  // GCD_REDUCED_SUITE
 
 // A strip of three parts along x (true boundaries at x = 10 and 20), each described by
 // profiles across the strip at every unit of its own third, starts with both boundaries
@@ -315,22 +290,27 @@ TEST(Boundary_refinement, EveryPartGrowsToWhereItDescribesTheSurface)
   }
 }
 
+// Under the sanitizers, on 200 samples: what runs on the threads is the same code
 TEST(Decomposition, SameSeedSameLabelsAnyThreadCount)
 {
   const auto& shape = shape_named("y_junction");
-  const Decomposed a = decompose(shape.mesh, CGAL::parameters::overlapping_cover(false).random_seed(7u));
+#ifdef GCD_REDUCED_SUITE
+  const auto np = CGAL::parameters::overlapping_cover(false).random_seed(7u).number_of_samples(200);
+#else
+  const auto np = CGAL::parameters::overlapping_cover(false).random_seed(7u);
+#endif
+  const Decomposed a = decompose(shape.mesh, np);
 #ifdef CGAL_LINKED_WITH_TBB
   for (int threads : {1, 2, 8}) {
     // the arena has that many slots, and the global limit lets TBB start that many threads
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     Decomposed b;
-    tbb::task_arena(threads).execute(
-        [&] { b = decompose(shape.mesh, CGAL::parameters::overlapping_cover(false).random_seed(7u)); });
+    tbb::task_arena(threads).execute([&] { b = decompose(shape.mesh, np); });
     EXPECT_EQ(a.labels, b.labels) << threads << " threads";
     EXPECT_EQ(a.statistics.objective, b.statistics.objective) << threads << " threads";
   }
 #endif
-  const Decomposed c = decompose(shape.mesh, CGAL::parameters::overlapping_cover(false).random_seed(7u));
+  const Decomposed c = decompose(shape.mesh, np);
   EXPECT_EQ(a.labels, c.labels);
 }
 
@@ -465,17 +445,21 @@ TEST(Decomposition, BadInputRaisesInvalidInput)
 
 // The run stops at the first call of the callback that returns false, whatever the stage
 // (a call past each threshold exists: the end of every stage calls it), and leaves the
-// output untouched; the fractions never go back.
+// output untouched; the fractions never go back. On 150 samples: every stage runs, in a
+// fraction of the time 500 take, and the contract does not depend on the count.
 TEST(Decomposition, CallbackCancelsInAnyStage)
 {
   const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::t_junction();
+  constexpr std::size_t samples = 150;
   std::vector<double> whole_run;
   std::map<face_descriptor, std::size_t> parts;
   CGAL::generalized_cylinder_decomposition<CGAL::Sequential_tag>(
-      shape.mesh, boost::make_assoc_property_map(parts), CGAL::parameters::callback(std::function<bool(double)>([&](double x) {
-        whole_run.push_back(x);
-        return true;
-      })));
+      shape.mesh, boost::make_assoc_property_map(parts),
+      CGAL::parameters::overlapping_cover(false).number_of_samples(samples).callback(
+          std::function<bool(double)>([&](double x) {
+            whole_run.push_back(x);
+            return true;
+          })));
   ASSERT_GE(whole_run.size(), 8u);  // the end of each of the seven stages, and the last call
   EXPECT_TRUE(std::is_sorted(whole_run.begin(), whole_run.end()));
   EXPECT_EQ(whole_run.back(), 1.);
@@ -489,6 +473,7 @@ TEST(Decomposition, CallbackCancelsInAnyStage)
         shape.mesh, boost::make_assoc_property_map(untouched),
         CGAL::parameters::statistics(&statistics)
             .generalized_cylinders(std::back_inserter(cylinders))
+            .number_of_samples(samples)
             .callback(std::function<bool(double)>([&](double x) {
               seen.push_back(x);
               return x <= threshold;

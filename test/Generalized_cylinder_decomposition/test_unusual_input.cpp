@@ -112,7 +112,16 @@ struct Decomposed
   std::vector<std::size_t> labels;  // in face order
 };
 
-Decomposed decompose(const Mesh& mesh, std::size_t samples = 500)
+// The default number of samples, and a smaller one under the sanitizers (ten times
+// slower), which check the same code whatever the count: these tests ask for a valid
+// partition, not for given parts.
+#ifdef GCD_REDUCED_SUITE
+constexpr std::size_t default_samples = 200;
+#else
+constexpr std::size_t default_samples = 500;
+#endif
+
+Decomposed decompose(const Mesh& mesh, std::size_t samples = default_samples)
 {
   std::map<face_descriptor, std::size_t> part;
   Decomposed d;

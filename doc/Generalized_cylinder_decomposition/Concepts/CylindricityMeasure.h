@@ -41,5 +41,16 @@ public:
   */
   template <class SectionRange>
   Evaluation operator()(const SectionRange& sections, double normalization_length) const;
+
+  /*!
+  optional: measures the cylinder described by `sections` as the overload above does,
+  but may stop as soon as its value is known to be at least `bound`, and then returns an
+  evaluation that is not valid. Where a model has it, the decomposition measures the
+  merges it tries with it, the bound being what the two merged cylinders cost together
+  (a merge that costs that much is not made); a valid evaluation must be the one the
+  overload above returns. A model without it is measured in full.
+  */
+  template <class SectionRange>
+  Evaluation operator()(const SectionRange& sections, double normalization_length, double bound) const;
   /// @}
 };

@@ -134,6 +134,32 @@ public:
   }
 
   /*!
+  measures the generalized cylinder described by `sections`, as the overload without
+  `bound` does, but stops as soon as its cylindricity is known to be at least `bound`
+  (`Es` is measured first, then `Ev` grows with each control profile inserted): the
+  evaluation returned is then not valid, its cylindricity infinite. A valid one is the
+  same, to the last bit, as the overload without `bound` returns. The decomposition
+  measures so the merges it tries, since a merge that costs at least its two parts
+  together is not made, whatever it costs.
+  */
+  template <class SectionRange>
+  Evaluation operator()(const SectionRange& sections, double normalization_length, double bound) const
+  {
+    check_normalization(normalization_length);
+    std::vector<Section> copy(sections.begin(), sections.end());
+    std::vector<Point_3> axis;
+    for (const Section& s : copy) axis.push_back(s.axis_point);
+    const double es = straightness(axis, normalization_length);
+    Evaluation evaluation;
+    if (es < bound)
+      evaluation = evaluate_sections(std::move(copy), normalization_length,
+                                     [&](double ev) { return es + profile_weight_ * ev >= bound; });
+    evaluation.axis = std::move(axis);
+    finish_straightness(evaluation, normalization_length);
+    return evaluation;
+  }
+
+  /*!
   returns the straightness `Es` of the polyline `axis` alone, a range of `Point_3`.
   */
   template <class PointRange>
@@ -175,8 +201,11 @@ private:
     return polyline;
   }
 
-  // Ev and the control profiles of `sections`; Es and the total are set afterwards.
-  Evaluation evaluate_sections(std::vector<Section> sections, double normalization_length) const
+  // Ev and the control profiles of `sections`; Es and the total are set afterwards. Not
+  // valid if `reached(Ev so far)` stopped the measure (see internal::profile_variation).
+  template <class Reached = internal::Unbounded>
+  Evaluation evaluate_sections(std::vector<Section> sections, double normalization_length,
+                               Reached reached = Reached()) const
   {
     Evaluation evaluation;
     evaluation.sections = std::move(sections);
@@ -192,7 +221,8 @@ private:
       points.push_back(std::move(section));
     }
     const internal::Profile_variation variation =
-        internal::profile_variation(points, samples_per_profile_, tolerance_, normalization_length);
+        internal::profile_variation(points, samples_per_profile_, tolerance_, normalization_length, reached);
+    if (variation.stopped) return evaluation;
     evaluation.profile_variation = variation.value;
     evaluation.control_profile_indices = variation.control_profile_indices;
     for (std::size_t i : variation.control_profile_indices) {

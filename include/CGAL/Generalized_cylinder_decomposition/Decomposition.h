@@ -199,72 +199,30 @@ public:
 
   /// draws the surface samples (blue noise, deterministic for the seed).
   /// \returns false if the callback stopped the run
-  bool sample()
-  {
-    return run_stage(Stage::sampled, 0., 0.02, [&] {
-      samples_ = internal::sample_surface(tm_, vpm_, parameters_.number_of_samples, parameters_.random_seed);
-      statistics_.samples = samples_.size();
-      statistics_.sampling_seconds = clock_.lap();
-    });
-  }
+  bool sample();
 
   /// finds the local cylinders at the samples.
   /// \pre `sample()` was called
   /// \returns false if the callback stopped the run
-  bool build_local_cylinders()
-  {
-    CGAL_precondition(stage_ >= Stage::sampled);
-    return run_stage(Stage::local, 0.02, 0.45, [&] {
-      local_ = internal::local_cylinders<ConcurrencyTag>(slicer_, measure_, samples_, normalization_length_,
-                                                        parameters_.local, &progress_);
-      statistics_.local_cylinders = local_.size();
-      statistics_.local_cylinder_seconds = clock_.lap();
-    });
-  }
+  bool build_local_cylinders();
 
   /// merges the local cylinders into non-local ones, in two merge orders (the lazy
   /// merging by largest gain, and the greedy growth of the paper's Figure 7, side by
   /// side), each merged cylinder then taking the simplest description found for it.
   /// \pre `build_local_cylinders()` was called
   /// \returns false if the callback stopped the run
-  bool merge()
-  {
-    CGAL_precondition(stage_ >= Stage::local);
-    return run_stage(Stage::merged, 0.45, 0.85, [&] { merge_in_two_orders(); });
-  }
+  bool merge();
 
   /// drops the non-local cylinders contained in or crossing larger ones, and splits the
   /// surface into building blocks and joints.
   /// \pre `merge()` was called
   /// \returns false if the callback stopped the run
-  bool build_blocks_and_joints()
-  {
-    CGAL_precondition(stage_ >= Stage::merged);
-    return run_stage(Stage::blocks, 0.85, 0.88, [&] {
-      non_local_ = internal::drop_contained_or_crossing(std::move(non_local_), neighbours_, area_, parameters_.blocks);
-      blocks_ = internal::building_blocks(non_local_, neighbours_, area_, parameters_.blocks);
-      statistics_.building_blocks = blocks_.blocks.size();
-      statistics_.joints = blocks_.joints.size();
-      statistics_.building_block_seconds = clock_.lap();
-    });
-  }
+  bool build_blocks_and_joints();
 
   /// builds the candidate cylinders over the blocks and joints, with their costs.
   /// \pre `build_blocks_and_joints()` was called
   /// \returns false if the callback stopped the run
-  bool build_candidates()
-  {
-    CGAL_precondition(stage_ >= Stage::blocks);
-    return run_stage(Stage::candidates, 0.88, 0.92, [&] {
-      candidates_ = internal::Candidate_builder<ConcurrencyTag, Measure, Cylinder>(
-                        measure_, non_local_, blocks_, joint_centroids(), joint_samples(), spacing_,
-                        normalization_length_, parameters_.candidates)
-                        .build();
-      statistics_.chains = candidates_.chains;
-      statistics_.candidate_cylinders = candidates_.candidates.size();
-      statistics_.candidate_seconds = clock_.lap();
-    });
-  }
+  bool build_candidates();
 
   /*!
   returns the cheapest cover of the blocks and joints by the candidates that `solver`
@@ -292,31 +250,7 @@ public:
 
   \pre `cover` was returned by `solve()`
   */
-  std::vector<Part> parts(const Set_cover& cover, std::vector<std::size_t>& face_part)
-  {
-    std::vector<std::vector<std::size_t>> part_faces;
-    for (std::size_t c : cover.sets) part_faces.push_back(candidate_faces(candidates_.candidates[c]));
-    std::vector<std::size_t> order(cover.sets.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return part_faces[a].front() < part_faces[b].front(); });
-    std::vector<Part> output;
-    part_candidates_.clear();
-    face_part.assign(face_list_.size(), std::size_t(-1));
-    std::vector<double> face_cost(face_list_.size(), std::numeric_limits<double>::infinity());
-    for (std::size_t id = 0; id < order.size(); ++id) {
-      const internal::Candidate& candidate = candidates_.candidates[cover.sets[order[id]]];
-      output.push_back(part(candidate, part_faces[order[id]], id));
-      part_candidates_.push_back(cover.sets[order[id]]);
-      for (std::size_t f : part_faces[order[id]])
-        if (candidate.cost < face_cost[f]) {
-          face_cost[f] = candidate.cost;
-          face_part[f] = id;
-        }
-    }
-    statistics_.parts = output.size();
-    return output;
-  }
+  std::vector<Part> parts(const Set_cover& cover, std::vector<std::size_t>& face_part);
 
   /*!
   moves the boundaries between the parts of a cover without overlaps by a graph cut over
@@ -331,24 +265,7 @@ public:
   \returns false if the callback stopped the run: `parts` and `face_part` are then as
   they were
   */
-  bool refine_boundaries(std::vector<Part>& parts, std::vector<std::size_t>& face_part)
-  {
-    CGAL_precondition(parts.size() == part_candidates_.size());
-    std::vector<std::size_t> refined = face_part;
-    const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
-      std::vector<internal::Part_profiles> profiles;
-      for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
-      internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
-          tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
-          .refine(refined, profiles);
-      statistics_.boundary_seconds = clock_.lap();
-    });
-    if (!done) return false;
-    face_part = std::move(refined);
-    reassign_faces(parts, face_part);
-    statistics_.parts = parts.size();
-    return true;
-  }
+  bool refine_boundaries(std::vector<Part>& parts, std::vector<std::size_t>& face_part);
 
   /// calls the callback, if any, a last time with 1, once the caller has its output; what
   /// it returns is then ignored
@@ -421,45 +338,9 @@ private:
     return true;
   }
 
-  void merge_in_two_orders()
-  {
-    const std::vector<Cylinder> local = measured_local_cylinders(&progress_);
-    std::vector<Cylinder> grown;
-    std::size_t merges_measured[2] = {0, 0};
-    internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
-      if (order == 0)
-        non_local_ = internal::merge_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
-                                               merges_measured[0], &progress_);
-      else
-        grown = internal::grow_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
-                                         merges_measured[1], &progress_);
-    });
-    statistics_.merges_tried = merges_measured[0] + merges_measured[1];
-    internal::take_cheaper_of_same_cover(non_local_, grown, area_, parameters_.same_cover);
-    internal::parallel_loop<ConcurrencyTag>(
-        non_local_.size(),
-        [&](std::size_t c) {
-          internal::describe_afresh(slicer_, measure_, non_local_[c], spacing_, normalization_length_);
-        },
-        &progress_);
-    statistics_.non_local_cylinders = non_local_.size();
-    statistics_.merging_seconds = clock_.lap();
-  }
+  void merge_in_two_orders();
 
-  std::vector<Cylinder> measured_local_cylinders(internal::Progress* progress) const
-  {
-    std::vector<std::optional<Cylinder>> measured(local_.size());
-    internal::parallel_loop<ConcurrencyTag>(
-        local_.size(),
-        [&](std::size_t i) {
-          measured[i] =
-              internal::measured_local_cylinder(measure_, local_[i], slicer_.face_index_map(), normalization_length_);
-        },
-        progress);
-    std::vector<Cylinder> cylinders;
-    for (auto& cylinder : measured) cylinders.push_back(std::move(*cylinder));
-    return cylinders;
-  }
+  std::vector<Cylinder> measured_local_cylinders(internal::Progress* progress) const;
 
   // the solver's cheapest cover; with the joints as candidates alone if it finds none
   template <class CoverSolver>
@@ -498,19 +379,7 @@ private:
   }
 
   // the faces by index, their neighbours, areas and centroids
-  void index_faces()
-  {
-    face_list_.resize(num_faces(tm_));
-    for (face_descriptor f : faces(tm_)) face_list_[get(slicer_.face_index_map(), f)] = f;
-    neighbours_ = internal::face_neighbours(tm_, slicer_.face_index_map());
-    area_.resize(face_list_.size());
-    centroid_.resize(face_list_.size());
-    for (std::size_t i = 0; i < face_list_.size(); ++i) {
-      const auto p = internal::face_points(face_list_[i], tm_, vpm_);
-      area_[i] = internal::triangle_area(p);
-      centroid_[i] = internal::scale(internal::add(internal::add(p[0], p[1]), p[2]), 1. / 3.);
-    }
-  }
+  void index_faces();
 
   // the area-weighted centroid of each joint (of its faces, if they have no area)
   std::vector<internal::Vec3> joint_centroids() const
@@ -690,6 +559,186 @@ private:
   internal::Stage_clock clock_;
   Stage stage_ = Stage::created;
 };
+
+// The stages are defined outside the class, so that they are not inline: a translation
+// unit that declares an explicit instantiation of the class (`extern template`) then
+// compiles none of them, where GCC compiles an inline member for inlining anyway.
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::sample()
+{
+  return run_stage(Stage::sampled, 0., 0.02, [&] {
+    samples_ = internal::sample_surface(tm_, vpm_, parameters_.number_of_samples, parameters_.random_seed);
+    statistics_.samples = samples_.size();
+    statistics_.sampling_seconds = clock_.lap();
+  });
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::
+    build_local_cylinders()
+{
+  CGAL_precondition(stage_ >= Stage::sampled);
+  return run_stage(Stage::local, 0.02, 0.45, [&] {
+    local_ = internal::local_cylinders<ConcurrencyTag>(slicer_, measure_, samples_, normalization_length_,
+                                                      parameters_.local, &progress_);
+    statistics_.local_cylinders = local_.size();
+    statistics_.local_cylinder_seconds = clock_.lap();
+  });
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::merge()
+{
+  CGAL_precondition(stage_ >= Stage::local);
+  return run_stage(Stage::merged, 0.45, 0.85, [&] { merge_in_two_orders(); });
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::
+    build_blocks_and_joints()
+{
+  CGAL_precondition(stage_ >= Stage::merged);
+  return run_stage(Stage::blocks, 0.85, 0.88, [&] {
+    non_local_ = internal::drop_contained_or_crossing(std::move(non_local_), neighbours_, area_, parameters_.blocks);
+    blocks_ = internal::building_blocks(non_local_, neighbours_, area_, parameters_.blocks);
+    statistics_.building_blocks = blocks_.blocks.size();
+    statistics_.joints = blocks_.joints.size();
+    statistics_.building_block_seconds = clock_.lap();
+  });
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::build_candidates()
+{
+  CGAL_precondition(stage_ >= Stage::blocks);
+  return run_stage(Stage::candidates, 0.88, 0.92, [&] {
+    candidates_ = internal::Candidate_builder<ConcurrencyTag, Measure, Cylinder>(
+                      measure_, non_local_, blocks_, joint_centroids(), joint_samples(), spacing_,
+                      normalization_length_, parameters_.candidates)
+                      .build();
+    statistics_.chains = candidates_.chains;
+    statistics_.candidate_cylinders = candidates_.candidates.size();
+    statistics_.candidate_seconds = clock_.lap();
+  });
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+auto Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::
+    parts(const Set_cover& cover, std::vector<std::size_t>& face_part) -> std::vector<Part>
+{
+  std::vector<std::vector<std::size_t>> part_faces;
+  for (std::size_t c : cover.sets) part_faces.push_back(candidate_faces(candidates_.candidates[c]));
+  std::vector<std::size_t> order(cover.sets.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return part_faces[a].front() < part_faces[b].front(); });
+  std::vector<Part> output;
+  part_candidates_.clear();
+  face_part.assign(face_list_.size(), std::size_t(-1));
+  std::vector<double> face_cost(face_list_.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t id = 0; id < order.size(); ++id) {
+    const internal::Candidate& candidate = candidates_.candidates[cover.sets[order[id]]];
+    output.push_back(part(candidate, part_faces[order[id]], id));
+    part_candidates_.push_back(cover.sets[order[id]]);
+    for (std::size_t f : part_faces[order[id]])
+      if (candidate.cost < face_cost[f]) {
+        face_cost[f] = candidate.cost;
+        face_part[f] = id;
+      }
+  }
+  statistics_.parts = output.size();
+  return output;
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::
+    refine_boundaries(std::vector<Part>& parts, std::vector<std::size_t>& face_part)
+{
+  CGAL_precondition(parts.size() == part_candidates_.size());
+  std::vector<std::size_t> refined = face_part;
+  const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
+    std::vector<internal::Part_profiles> profiles;
+    for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
+    internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
+        tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
+        .refine(refined, profiles);
+    statistics_.boundary_seconds = clock_.lap();
+  });
+  if (!done) return false;
+  face_part = std::move(refined);
+  reassign_faces(parts, face_part);
+  statistics_.parts = parts.size();
+  return true;
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+void Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::merge_in_two_orders()
+{
+  const std::vector<Cylinder> local = measured_local_cylinders(&progress_);
+  std::vector<Cylinder> grown;
+  std::size_t merges_measured[2] = {0, 0};
+  internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
+    if (order == 0)
+      non_local_ = internal::merge_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+                                             merges_measured[0], &progress_);
+    else
+      grown = internal::grow_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+                                       merges_measured[1], &progress_);
+  });
+  statistics_.merges_tried = merges_measured[0] + merges_measured[1];
+  internal::take_cheaper_of_same_cover(non_local_, grown, area_, parameters_.same_cover);
+  internal::parallel_loop<ConcurrencyTag>(
+      non_local_.size(),
+      [&](std::size_t c) {
+        internal::describe_afresh(slicer_, measure_, non_local_[c], spacing_, normalization_length_);
+      },
+      &progress_);
+  statistics_.non_local_cylinders = non_local_.size();
+  statistics_.merging_seconds = clock_.lap();
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+auto Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::
+    measured_local_cylinders(internal::Progress* progress) const -> std::vector<Cylinder>
+{
+  std::vector<std::optional<Cylinder>> measured(local_.size());
+  internal::parallel_loop<ConcurrencyTag>(
+      local_.size(),
+      [&](std::size_t i) {
+        measured[i] =
+            internal::measured_local_cylinder(measure_, local_[i], slicer_.face_index_map(), normalization_length_);
+      },
+      progress);
+  std::vector<Cylinder> cylinders;
+  for (auto& cylinder : measured) cylinders.push_back(std::move(*cylinder));
+  return cylinders;
+}
+
+template <class TriangleMesh, class GeomTraits, class VertexPointMap, class CylindricityMeasure,
+          class ConcurrencyTag>
+void Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure, ConcurrencyTag>::index_faces()
+{
+  face_list_.resize(num_faces(tm_));
+  for (face_descriptor f : faces(tm_)) face_list_[get(slicer_.face_index_map(), f)] = f;
+  neighbours_ = internal::face_neighbours(tm_, slicer_.face_index_map());
+  area_.resize(face_list_.size());
+  centroid_.resize(face_list_.size());
+  for (std::size_t i = 0; i < face_list_.size(); ++i) {
+    const auto p = internal::face_points(face_list_[i], tm_, vpm_);
+    area_[i] = internal::triangle_area(p);
+    centroid_[i] = internal::scale(internal::add(internal::add(p[0], p[1]), p[2]), 1. / 3.);
+  }
+}
 
 }  // namespace Generalized_cylinder_decomposition
 }  // namespace CGAL

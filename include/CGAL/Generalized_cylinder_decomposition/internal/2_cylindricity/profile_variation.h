@@ -55,6 +55,7 @@ struct Profile_variation
   double value = 0.;
   std::vector<std::size_t> control_profile_indices;  // sorted, both ends included
   std::vector<Rectified_curve> rectified;     // every section, rectified and resampled
+  bool stopped = false;                       // a bound was reached before the end
 };
 
 // The length-weighted centroid of a profile; its first point when it has no length.
@@ -250,9 +251,12 @@ inline std::vector<Rectified_curve> rectify(const std::vector<Section_points>& s
   return curves;
 }
 
-// Ev for the sections, ordered along the axis, with at least two of them.
-inline Profile_variation profile_variation(const std::vector<Section_points>& sections, std::size_t samples,
-                                           double tolerance, double normalization_length)
+// Ev for the sections, ordered along the axis, with at least two of them; if
+// `reached(Ev so far)` returns true, which the value only grows to, the measure stops
+// there and `stopped` is set (its control profiles are then incomplete).
+template <class Reached = Unbounded>
+Profile_variation profile_variation(const std::vector<Section_points>& sections, std::size_t samples,
+                                    double tolerance, double normalization_length, Reached reached = Reached())
 {
   Profile_variation result;
   result.rectified = rectify(sections, samples, normalization_length);
@@ -261,7 +265,12 @@ inline Profile_variation profile_variation(const std::vector<Section_points>& se
 
   const std::vector<double> arc_length = arc_lengths(n, [&](std::size_t i) { return sections[i].axis_point; });
 
-  const Insertion insertion = recursive_insertion(0, n - 1, tolerance, [&](std::size_t first, std::size_t last) {
+  const double ends = hausdorff_distance(curves.front(), curves.back());
+  if (reached(ends)) {
+    result.stopped = true;
+    return result;
+  }
+  const auto worst_between = [&](std::size_t first, std::size_t last) {
     const std::size_t offset = best_cyclic_offset(curves[first], curves[last]);
     const double span = arc_length[last] - arc_length[first];
     std::pair<std::size_t, double> worst{first, 0.};
@@ -272,8 +281,11 @@ inline Profile_variation profile_variation(const std::vector<Section_points>& se
       if (error > worst.second) worst = {i, error};
     }
     return worst;
-  });
-  result.value = hausdorff_distance(curves.front(), curves.back()) + insertion.inserted_error;
+  };
+  const Insertion insertion = recursive_insertion(0, n - 1, tolerance, worst_between,
+                                                  [&](double inserted) { return reached(ends + inserted); });
+  result.value = ends + insertion.inserted_error;
+  result.stopped = insertion.stopped;
   result.control_profile_indices = insertion.control;
   return result;
 }

@@ -10,6 +10,10 @@
 // follow: between two control indices, find the worst-approximated index; while its
 // error exceeds the tolerance, make it a control index and go on in both halves. The
 // description length added is the sum of the errors of the inserted indices.
+//
+// The sum only grows, so a caller that needs to know only whether it reaches a bound can
+// stop there: `reached(sum)`, called after each insertion, stops the insertion when it
+// returns true (a merge that cannot gain need not be measured to the end).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
 
@@ -26,12 +30,20 @@ struct Insertion
 {
   std::vector<std::size_t> control;  // sorted, `first` and `last` included
   double inserted_error = 0.;        // the sum of the errors of the inserted indices
+  bool stopped = false;              // `reached` stopped it: `control` is incomplete
+};
+
+// never stops the insertion
+struct Unbounded
+{
+  bool operator()(double) const { return false; }
 };
 
 // `worst_between(a, b)` returns the index strictly between a and b that is worst
 // approximated from a and b, with its error (an error of 0 when there is none).
-template <class WorstBetween>
-Insertion recursive_insertion(std::size_t first, std::size_t last, double tolerance, WorstBetween worst_between)
+template <class WorstBetween, class Reached = Unbounded>
+Insertion recursive_insertion(std::size_t first, std::size_t last, double tolerance, WorstBetween worst_between,
+                              Reached reached = Reached())
 {
   Insertion result;
   result.control = {first, last};
@@ -44,6 +56,10 @@ Insertion recursive_insertion(std::size_t first, std::size_t last, double tolera
     if (worst.second <= tolerance) continue;
     result.inserted_error += worst.second;
     result.control.push_back(worst.first);
+    if (reached(result.inserted_error)) {
+      result.stopped = true;
+      break;
+    }
     pending.emplace_back(a, worst.first);
     pending.emplace_back(worst.first, b);
   }

@@ -21,6 +21,8 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -56,16 +58,35 @@ Vec3 section_direction(const Dense_section<GeomTraits>& s)
   return normalized(to_array(s.section.axis_direction));
 }
 
-// Measures `sections` with `measure`.
+// Whether `Measure` can stop at a bound (the optional overload of the concept
+// CylindricityMeasure).
+template <class Measure, class SectionRange, class = void>
+struct Measures_within_a_bound : std::false_type
+{
+};
+
+template <class Measure, class SectionRange>
+struct Measures_within_a_bound<Measure, SectionRange,
+                               std::void_t<decltype(std::declval<const Measure&>()(
+                                   std::declval<const SectionRange&>(), 1., 1.))>> : std::true_type
+{
+};
+
+// Measures `sections` with `measure`. With a finite `bound`, the evaluation may be not
+// valid where the cylindricity is at least `bound`, if the measure can stop there.
 template <class Measure, class GeomTraits>
 typename Measure::Evaluation measure_sections(const Measure& measure,
                                               const std::vector<Dense_section<GeomTraits>>& sections,
-                                              double normalization_length)
+                                              double normalization_length,
+                                              double bound = std::numeric_limits<double>::infinity())
 {
-  std::vector<Cross_section<GeomTraits>> plain;
+  using Plain_sections = std::vector<Cross_section<GeomTraits>>;
+  Plain_sections plain;
   plain.reserve(sections.size());
   for (const auto& s : sections) plain.push_back(s.section);
   if (plain.size() < 2) return typename Measure::Evaluation();
+  if constexpr (Measures_within_a_bound<Measure, Plain_sections>::value)
+    if (bound < std::numeric_limits<double>::infinity()) return measure(plain, normalization_length, bound);
   return measure(plain, normalization_length);
 }
 

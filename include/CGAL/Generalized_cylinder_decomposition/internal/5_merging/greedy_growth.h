@@ -91,10 +91,12 @@ std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measur
     for (auto next = frontier.begin(); next != frontier.end();) {
       const std::size_t c = *next;
       frontier.erase(next);
-      Cylinder merged = merged_cylinder(slicer, measure, current, local[c], spacing, normalization_length);
+      if (used[c]) continue;
+      const double parts = current.cylindricity() + local[c].cylindricity();
+      Cylinder merged = merged_cylinder(slicer, measure, current, local[c], spacing, normalization_length, parts);
       ++measured;
       if (progress != nullptr) progress->poll(double(seeds_done) / double(order.size() + 1));
-      if (!used[c] && merged.cylindricity() < current.cylindricity() + local[c].cylindricity()) {
+      if (merged.cylindricity() < parts) {
         thin_sections(merged.sections, spacing);
         std::vector<std::size_t> added;
         std::set_difference(merged.faces.begin(), merged.faces.end(), current.faces.begin(), current.faces.end(),

@@ -33,20 +33,23 @@ namespace CGAL {
 namespace Generalized_cylinder_decomposition {
 namespace internal {
 
-// A + B: the sections of both in order along the axis, the faces of both and of the
-// profiles cut in the gaps, measured.
+// A + B: the sections of both in order along the axis, measured, and the faces of both
+// and of the profiles cut in the gaps. A merge that costs at least `bound` is not made:
+// it may be left not valid, without its faces, as soon as the measure knows it.
 template <class Slicer, class Measure, class Cylinder>
 Cylinder merged_cylinder(const Slicer& slicer, const Measure& measure, const Cylinder& a, const Cylinder& b,
-                         double spacing, double normalization_length)
+                         double spacing, double normalization_length,
+                         double bound = std::numeric_limits<double>::infinity())
 {
   Cylinder merged;
   merged.sections = merged_sections(slicer, a.sections, b.sections, spacing);
+  merged.evaluation = measure_sections(measure, merged.sections, normalization_length, bound);
+  if (!merged.evaluation.is_valid) return merged;
   merged.faces = sorted_union(a.faces, b.faces);
   std::vector<std::size_t> crossed;
   for (const auto& s : merged.sections) crossed.insert(crossed.end(), s.faces.begin(), s.faces.end());
   sort_unique(crossed);
   merged.faces = sorted_union(merged.faces, crossed);
-  merged.evaluation = measure_sections(measure, merged.sections, normalization_length);
   return merged;
 }
 
@@ -149,10 +152,13 @@ private:
 
   void try_merge(const Trial& trial)
   {
+    // the merge gains if it costs less than its parts together, so it is measured up to that
+    const double parts = cylinders_[trial.a].cylindricity() + cylinders_[trial.b].cylindricity();
     Cylinder merged = merged_cylinder(slicer_, measure_, cylinders_[trial.a], cylinders_[trial.b], spacing_,
-                                      normalization_length_);
-    const double gain =
-        cylinders_[trial.a].cylindricity() + cylinders_[trial.b].cylindricity() - merged.cylindricity();
+                                      normalization_length_, parts);
+    // a merge stopped at the bound has a gain of minus infinity instead of the loss it
+    // has: a lost pair's gain only matters by its sign (see inherit)
+    const double gain = parts - merged.cylindricity();
     known_gain_[key(trial.a, trial.b)] = gain;
     if (!(gain > 0.)) return;
     alive_[trial.a] = alive_[trial.b] = false;
