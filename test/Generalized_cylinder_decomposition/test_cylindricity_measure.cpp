@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <vector>
 
 namespace {
@@ -246,6 +247,32 @@ TEST(Cylindricity_measure, FromProfilesAlreadyComputed)
   const Evaluation again = measure(from_mesh.sections);
   EXPECT_DOUBLE_EQ(again.profile_variation, from_mesh.profile_variation);
   EXPECT_EQ(again.control_profile_indices, from_mesh.control_profile_indices);
+}
+
+// Within a bound, the measure is the same to the last bit or not valid, and it is not
+// valid exactly where the cylindricity is at least the bound: on the vase, whose
+// profiles need control profiles inserted, a bound between Es and the value stops the
+// insertion part way.
+TEST(Cylindricity_measure, WithinABoundTheSameOrNotValid)
+{
+  const Measure measure;
+  const Evaluation full = measure_shape(Synthetic_shapes::vase().mesh, straight_axis());
+  ASSERT_TRUE(full.is_valid);
+  ASSERT_GT(full.control_profile_indices.size(), 2u);
+  const double value = full.cylindricity;
+  for (double bound : {std::nextafter(value, 2. * value), 2. * value}) {
+    const Evaluation e = measure(full.sections, 1., bound);
+    ASSERT_TRUE(e.is_valid) << bound;
+    EXPECT_EQ(e.cylindricity, value);
+    EXPECT_EQ(e.profile_variation, full.profile_variation);
+    EXPECT_EQ(e.control_profile_indices, full.control_profile_indices);
+    EXPECT_EQ(e.rectified_control_profiles, full.rectified_control_profiles);
+  }
+  for (double bound : {value, 0.5 * (full.straightness + value), full.straightness, 0.}) {
+    const Evaluation e = measure(full.sections, 1., bound);
+    EXPECT_FALSE(e.is_valid) << bound;
+    EXPECT_EQ(e.cylindricity, std::numeric_limits<double>::infinity()) << bound;
+  }
 }
 
 TEST(Cylindricity_measure, StraightnessCountsInsertedDistances)
