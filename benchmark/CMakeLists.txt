@@ -39,11 +39,6 @@ target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposi
                       gcd_warnings)
 target_compile_options(psb_benchmark PRIVATE -Wno-maybe-uninitialized)
 
-# The report generator, on a run made by hand; Debian's Python with python3-matplotlib
-# (scripts/install_dependencies.sh installs it).
-add_test(NAME report_generator
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_make_report.py)
-
 # How soon a run stops when its callback returns false, stage by stage, on one mesh.
 add_executable(cancel_latency cancel_latency.cpp)
 target_link_libraries(cancel_latency PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition

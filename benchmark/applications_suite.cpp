@@ -17,6 +17,7 @@
 // round tube, 0 on the surface), averaged over the mesh vertices.
 
 #include "Default_decomposition.h"
+#include "Default_mesh_reading.h"
 #include <CGAL/Generalized_cylinder_decomposition/Curve_skeleton.h>
 #include <CGAL/Generalized_cylinder_decomposition/IO/read_and_repair_mesh.h>
 #include <CGAL/Generalized_cylinder_decomposition/approximate_shape.h>

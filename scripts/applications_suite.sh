@@ -8,9 +8,11 @@
 # then OUT/README.md, the summary (benchmark/report/applications_report.py).
 #
 #   scripts/applications_suite.sh [PSB_ROOT] [OUT] [skeleton|approximation|both]
-# Needs build/release (scripts/test.sh --no-sanitizers builds it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DGCD_BUILD_BENCHMARKS=ON > /dev/null
+cmake --build build/release -j "$(nproc)" --target applications_suite
 root="${1:-../shared/data/psb}"
 out="${2:-benchmark/results/applications}"
 what="${3:-both}"

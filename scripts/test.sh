@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The README's second command, and what CI runs: installs what is missing, then
-#   1. builds everything optimized (library, examples, tests, benchmarks), runs ctest and
+#   1. builds the library, examples and tests optimized, runs ctest and
 #      builds the manual, which fails on any Doxygen warning;
 #   2. builds the tests with AddressSanitizer and UndefinedBehaviorSanitizer and runs
 #      ctest again.
@@ -21,11 +21,18 @@ jobs="$(nproc)"
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
 bash scripts/install_dependencies.sh --report
 
+# Ninja for a new build folder: it compiles a program's sources while the libraries it
+# links are still compiling, where Make waits, and it starts them in the order the
+# CMakeLists declare them (the longest first). A folder configured before keeps its own.
+generator_for() { if [ -f "$1/CMakeCache.txt" ]; then :; else echo "-GNinja"; fi; }
+
 echo "== stage 1: optimized build and tests"
 # Every option is set explicitly: the quick start configures the same build folder with
-# the tests off, and a cached OFF would leave ctest nothing to run.
-cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DGCD_SANITIZE=OFF \
-      -DGCD_BUILD_EXAMPLES=ON -DGCD_BUILD_TESTS=ON -DGCD_BUILD_BENCHMARKS=ON
+# the tests off, and a cached OFF would leave ctest nothing to run. The benchmark programs
+# are not built: no test runs them, and they were a third of this build's compile time
+# (626 of 1730 CPU seconds); the scripts that run them build them.
+cmake -S . -B build/release $(generator_for build/release) -DCMAKE_BUILD_TYPE=Release -DGCD_SANITIZE=OFF \
+      -DGCD_BUILD_EXAMPLES=ON -DGCD_BUILD_TESTS=ON -DGCD_BUILD_BENCHMARKS=OFF
 cmake --build build/release -j "$jobs"
 ctest --test-dir build/release --output-on-failure --no-tests=error -j "$jobs"
 echo "== the manual (Doxygen; a warning fails the build)"
@@ -33,7 +40,7 @@ cmake --build build/release --target doc
 
 if [ "$run_sanitizers" -eq 1 ]; then
   echo "== stage 2: AddressSanitizer and UndefinedBehaviorSanitizer"
-  cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCD_SANITIZE=ON \
+  cmake -S . -B build/sanitize $(generator_for build/sanitize) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCD_SANITIZE=ON \
         -DGCD_BUILD_EXAMPLES=OFF -DGCD_BUILD_TESTS=ON -DGCD_BUILD_BENCHMARKS=OFF
   cmake --build build/sanitize -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

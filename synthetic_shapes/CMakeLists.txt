@@ -9,9 +9,11 @@ if(GCD_SANITIZE)
   target_compile_options(gcd_synthetic_shapes PRIVATE -fno-sanitize=all)
 endif()
 
-# The pipeline on a Surface_mesh with the default types, compiled once for the tests and
-# benchmarks (see Default_decomposition.h).
-add_library(gcd_default_decomposition STATIC Default_decomposition.cpp)
+# The pipeline and the mesh reading on a Surface_mesh with the default types, compiled once
+# for the tests, benchmarks and examples (see Default_decomposition.h and
+# Default_mesh_reading.h); one source file per instantiation, so that they compile in parallel.
+add_library(gcd_default_decomposition STATIC Default_decomposition.cpp Default_decomposition_sequential.cpp
+                                             Default_mesh_reading.cpp)
 target_include_directories(gcd_default_decomposition PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gcd_default_decomposition PUBLIC CGAL::Generalized_cylinder_decomposition
                       PRIVATE gcd_warnings)

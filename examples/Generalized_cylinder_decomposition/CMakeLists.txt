@@ -1,7 +1,14 @@
 # Small programs, one idea each. Each one also runs as a ctest test on bundled data.
 function(gcd_add_example name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE CGAL::Generalized_cylinder_decomposition gcd_warnings ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition
+                                        gcd_warnings ${ARGN})
+  # An example's text is what a user compiles alone, with the package's headers only. Here
+  # the build declares the default pipeline and mesh reading compiled elsewhere (extern
+  # templates), and gcd_default_decomposition has them compiled once for every example:
+  # each example compiled both itself, about 100 s of CPU each.
+  target_compile_options(${name} PRIVATE
+                         "SHELL:-include ${PROJECT_SOURCE_DIR}/synthetic_shapes/Default_mesh_reading.h")
 endfunction()
 
 gcd_add_example(measure_cylindricity)

@@ -3,6 +3,7 @@
 // result (or of the mesh given directly), and the exit code of the decompose_mesh example.
 
 #include "Default_decomposition.h"
+#include "Default_mesh_reading.h"
 #include "Synthetic_shapes.h"
 
 #include <CGAL/generalized_cylinder_decomposition.h>
