@@ -39,6 +39,12 @@ target_link_libraries(psb_benchmark PRIVATE CGAL::Generalized_cylinder_decomposi
                       gcd_warnings)
 target_compile_options(psb_benchmark PRIVATE -Wno-maybe-uninitialized)
 
+# Cost against size: PSB models refined by Loop subdivision, beside SDF (#16).
+add_executable(scaling_benchmark scaling_benchmark.cpp)
+target_link_libraries(scaling_benchmark PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition
+                      gcd_warnings)
+target_compile_options(scaling_benchmark PRIVATE -Wno-maybe-uninitialized)
+
 # How soon a run stops when its callback returns false, stage by stage, on one mesh.
 add_executable(cancel_latency cancel_latency.cpp)
 target_link_libraries(cancel_latency PRIVATE CGAL::Generalized_cylinder_decomposition gcd_default_decomposition

@@ -22,6 +22,7 @@
 // the benchmark's metrics against each model's human segmentations (their mean), time
 // and peak memory, DIR/per_category.csv and DIR/overall.csv (means).
 
+#include "Child_process.h"
 #include "Default_decomposition.h"
 #include "metrics/Segmentation_metrics.h"
 
@@ -33,10 +34,6 @@
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/mesh_segmentation.h>
-
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -249,19 +246,11 @@ Run run_in_child(const std::string& method, const Gcd_settings& gcd, const fs::p
 {
   const std::string samples = std::to_string(gcd.samples), refinement = gcd.boundary_refinement ? "on" : "off",
                     pricing = gcd.joint_pricing ? "on" : "off";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    alarm(900);  // kept across exec
-    execl("/proc/self/exe", "psb_benchmark", "--segment", method.c_str(), off.c_str(), seg.c_str(),
-          samples.c_str(), refinement.c_str(), pricing.c_str(), static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
+  const Child_process::Result child = Child_process::run_this_program(
+      "psb_benchmark", {"--segment", method, off.string(), seg.string(), samples, refinement, pricing}, 900);
   Run run;
-  int status = 0;
-  struct rusage usage {};
-  if (pid < 0 || wait4(pid, &status, 0, &usage) < 0) return run;
-  run.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  run.peak_mib = double(usage.ru_maxrss) / 1024.;
+  run.ok = child.ok;
+  run.peak_mib = child.peak_mib;
   std::ifstream time(seg.string() + ".time");
   time >> run.seconds;
   for (double& stage : run.stages) time >> stage;

@@ -1,8 +1,7 @@
 // The decomposition of a Surface_mesh with the default kernel, point map and measure,
-// parallel and sequential, instantiated once in Default_decomposition.cpp and
-// Default_decomposition_sequential.cpp for the tests, benchmarks and examples that include
-// this header: each of them would otherwise compile the whole pipeline again, which took
-// half of test_decomposition's compile time.
+// parallel and sequential, instantiated once in Default_decomposition.cpp for the tests,
+// benchmarks and examples that include this header: each of them would otherwise compile
+// the whole pipeline again, which took half of test_decomposition's compile time.
 
 #ifndef GCD_DEFAULT_DECOMPOSITION_H
 #define GCD_DEFAULT_DECOMPOSITION_H

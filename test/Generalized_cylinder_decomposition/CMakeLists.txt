@@ -9,9 +9,13 @@ function(gcd_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()
 
-# In the order of their compile times, longest first (sanitizer build: test_unusual_input
-# 422 s, test_decomposition 385 s, test_applications 270 s, test_profile_slicer 150 s, ...):
-# Ninja starts them in this order, so that no long one is left alone at the end.
+# In the order of their compile times, longest first (sanitizer build: test_decomposition
+# 248 s, test_applications 242 s, test_local_cylinders 146 s, test_unusual_input 133 s,
+# test_profile_slicer 100 s, ...): Ninja starts them in this order, so that no long one is
+# left alone at the end.
+gcd_add_test(test_decomposition)
+gcd_add_test(test_applications)
+gcd_add_test(test_local_cylinders)
 
 # The manual's table of unusual input: the reader and repair, the decomposition, and the
 # exit code of the decompose_mesh example, when it is built.
@@ -27,10 +31,7 @@ if(TARGET decompose_mesh)
   add_dependencies(test_unusual_input decompose_mesh)
 endif()
 
-gcd_add_test(test_decomposition)
-gcd_add_test(test_applications)
 gcd_add_test(test_profile_slicer)
-gcd_add_test(test_local_cylinders)
 gcd_add_test(test_cylindricity_measure)
 gcd_add_test(test_synthetic_shapes)
 gcd_add_test(test_cover_solvers)
@@ -42,7 +43,7 @@ if(GCD_SANITIZE)
   target_compile_definitions(test_applications PRIVATE GCD_REDUCED_SUITE)
   # -O1, the sanitizers' own advice, for the test programs whose run time is mostly in
   # gcd_default_decomposition, which stays at -O2: a third less compile time
-  # (test_decomposition.cpp 200 s against 300 s). test_applications and
+  # (test_decomposition.cpp 200 s against 300 s, compiled one after the other). test_applications and
   # test_local_cylinders keep -O2: the approximation with its Hausdorff distances, and the
   # local cylinders, run in them (Approximation.OfAStraightTube... 234 s against 83 s at -O1).
   foreach(program test_unusual_input test_decomposition test_profile_slicer test_cylindricity_measure

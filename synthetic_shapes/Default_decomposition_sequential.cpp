@@ -1,7 +1,0 @@
-#include "Default_decomposition.h"
-
-#ifdef CGAL_LINKED_WITH_TBB  // without TBB, Parallel_if_available_tag is Sequential_tag
-template class CGAL::Generalized_cylinder_decomposition::Decomposition<
-    Default_decomposition::Mesh, Default_decomposition::Kernel, Default_decomposition::Vertex_point_map,
-    Default_decomposition::Measure, CGAL::Sequential_tag>;
-#endif
