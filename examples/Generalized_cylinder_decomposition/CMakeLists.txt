@@ -5,8 +5,8 @@ function(gcd_add_example name)
                                         gcd_warnings ${ARGN})
   # An example's text is what a user compiles alone, with the package's headers only. Here
   # the build declares the default pipeline and mesh reading compiled elsewhere (extern
-  # templates), and gcd_default_decomposition has them compiled once for every example:
-  # each example compiled both itself, about 100 s of CPU each.
+  # templates), and gcd_default_decomposition has them compiled once for every example,
+  # where each example compiled both itself (decompose_mesh.cpp 122 s, 50 s without them).
   target_compile_options(${name} PRIVATE
                          "SHELL:-include ${PROJECT_SOURCE_DIR}/synthetic_shapes/Default_mesh_reading.h")
 endfunction()

@@ -43,9 +43,10 @@ if(GCD_SANITIZE)
   target_compile_definitions(test_applications PRIVATE GCD_REDUCED_SUITE)
   # -O1, the sanitizers' own advice, for the test programs whose run time is mostly in
   # gcd_default_decomposition, which stays at -O2: a third less compile time
-  # (test_decomposition.cpp 200 s against 300 s, compiled one after the other). test_applications and
-  # test_local_cylinders keep -O2: the approximation with its Hausdorff distances, and the
-  # local cylinders, run in them (Approximation.OfAStraightTube... 234 s against 83 s at -O1).
+  # (test_decomposition.cpp 200 s against 300 s, compiled one after the other).
+  # test_applications and test_local_cylinders keep -O2: the approximation with its
+  # Hausdorff distances, and the local cylinders, run in them
+  # (Approximation.OfAStraightTube... took 234 s against 83 s at -O1).
   foreach(program test_unusual_input test_decomposition test_profile_slicer test_cylindricity_measure
                   test_synthetic_shapes test_cover_solvers test_segmentation_metrics)
     target_compile_options(${program} PRIVATE -O1)
