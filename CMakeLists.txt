@@ -10,6 +10,7 @@ option(GCD_BUILD_BENCHMARKS "Build the Google Benchmark programs"         ON)
 option(GCD_SANITIZE         "Build with AddressSanitizer + UBSan"         OFF)
 option(GCD_USE_CCACHE       "Use ccache when it is installed"             ON)
 option(GCD_BUILD_FUZZER     "Build the libFuzzer harness (clang only)"    OFF)
+option(GCD_BUILD_TOOLS      "Build the gcd command-line tool"             ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -96,6 +97,10 @@ add_subdirectory(synthetic_shapes)
 
 if(GCD_BUILD_EXAMPLES)
   add_subdirectory(examples/Generalized_cylinder_decomposition)
+endif()
+
+if(GCD_BUILD_TOOLS)
+  add_subdirectory(tools/gcd)
 endif()
 
 if(GCD_BUILD_TESTS)

@@ -7,16 +7,23 @@ packages=(
   build-essential cmake ninja-build ccache
   libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev libtbb-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev libtinygltf-dev
   doxygen
 )
 # `--report` adds what the benchmark's report generator plots with (Debian's Python); the
 # tests, which run the generator, ask for it too. `--fuzzer` adds clang and its libFuzzer
-# runtime (scripts/fuzz.sh).
+# runtime (scripts/fuzz.sh). `--viewer` adds Node.js with npm (scripts/install_viewer.sh
+# installs the viewer's npm packages) and Chromium for the viewer's browser test.
 for argument in "$@"; do
   case "$argument" in
     --report) packages+=(python3 python3-matplotlib) ;;
     --fuzzer) packages+=(clang libclang-rt-14-dev) ;;
-    *) echo "usage: scripts/install_dependencies.sh [--report] [--fuzzer]" >&2; exit 2 ;;
+    --viewer)
+      packages+=(chromium)
+      # Debian's nodejs and npm, unless a Node.js with its npm is there already (this kind of
+      # machine ships one whose nodejs package conflicts with Debian's npm)
+      if ! command -v node > /dev/null || ! command -v npm > /dev/null; then packages+=(nodejs npm); fi ;;
+    *) echo "usage: scripts/install_dependencies.sh [--report] [--fuzzer] [--viewer]" >&2; exit 2 ;;
   esac
 done
 

@@ -36,7 +36,9 @@ if(GCD_BUILD_TESTS)
   set_tests_properties(example_slice_mesh PROPERTIES PASS_REGULAR_EXPRESSION "1 profile")
   add_test(NAME example_write_synthetic_shapes
            COMMAND write_synthetic_shapes ${CMAKE_CURRENT_BINARY_DIR}/synthetic_shapes)
-  set_tests_properties(example_write_synthetic_shapes PROPERTIES PASS_REGULAR_EXPRESSION "table.off")
+  # the shapes' files are the input of gcd's viewer test (tools/gcd/CMakeLists.txt)
+  set_tests_properties(example_write_synthetic_shapes PROPERTIES PASS_REGULAR_EXPRESSION "table.off"
+                                                                 FIXTURES_SETUP synthetic_shape_files)
   add_test(NAME example_decompose_mesh COMMAND decompose_mesh ${GCD_DATA}/t_junction.off
                                                ${CMAKE_CURRENT_BINARY_DIR}/t_junction_parts)
   set_tests_properties(example_decompose_mesh PROPERTIES PASS_REGULAR_EXPRESSION "2 parts")

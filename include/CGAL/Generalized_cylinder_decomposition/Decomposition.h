@@ -168,7 +168,8 @@ public:
   \param np the named parameters of `CGAL::generalized_cylinder_decomposition()` that the
          stages take: `number_of_samples`, `random_seed`, `cylindricity_threshold`,
          `description_length`, `profile_weight`, `tolerance`, `cylindricity_measure`,
-         `callback`, `vertex_point_map` and `geom_traits`; the others are ignored
+         `joint_pricing`, `callback`, `vertex_point_map` and `geom_traits`; the others are
+         ignored
 
   \throws Invalid_input for a mesh without faces or extent, a face that is not a
           triangle, a coordinate that is not finite, or a parameter out of its range
