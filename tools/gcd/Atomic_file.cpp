@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 namespace gcd_tool {
 
@@ -38,6 +40,13 @@ void write_file_atomically(const std::string& path, const std::string& text)
     }
   }
   move_into_place(temporary, path);
+}
+
+void make_folders(const std::string& path)
+{
+  std::error_code error;
+  std::filesystem::create_directories(path, error);
+  if (error) throw Tool_error(exit_cannot_write, "cannot create " + path + ": " + error.message());
 }
 
 }  // namespace gcd_tool

@@ -6,7 +6,8 @@
 // child's PREFIX.json, which `gcd decompose` writes last and atomically). A mesh whose JSON
 // is there without its record (the batch was killed between the two) gets its record
 // from the JSON; a mesh with neither is run again, whatever half of its files exists.
-// OUT/manifest.csv is written again, atomically, after every mesh.
+// OUT/manifest.csv is written again, atomically, after every mesh, from the records read
+// once at start and kept since.
 
 #include "Atomic_file.h"
 #include "Commands.h"
@@ -96,9 +97,7 @@ public:
   explicit Batch(const Batch_arguments& arguments)
     : arguments_(arguments), output_(arguments.output), records_(output_ / ".gcd-batch")
   {
-    std::error_code error;
-    fs::create_directories(records_, error);
-    if (error) throw Tool_error(exit_cannot_write, "cannot create " + records_.string() + ": " + error.message());
+    make_folders(records_.string());
   }
 
   int run(bool quiet)
@@ -106,14 +105,14 @@ public:
     const std::vector<Mesh_job> all = meshes_of(arguments_.folder);
     std::vector<Mesh_job> pending;
     for (const Mesh_job& job : all) {
-      recover_record(job);
-      if (!fs::exists(record_path(job))) pending.push_back(job);
+      read_record(job);
+      if (records_by_mesh_.count(job.name) == 0) recover_record(job);
+      if (records_by_mesh_.count(job.name) == 0) pending.push_back(job);
     }
     if (!quiet)
       std::fprintf(stderr, "gcd batch: %zu meshes, %zu finished before, %zu to run, %u jobs\n", all.size(),
                    all.size() - pending.size(), pending.size(), arguments_.jobs);
-    Progress_bar interrupts(true);  // for its SIGINT and SIGTERM handlers only
-    Progress_bar::interrupt_system_calls();
+    Progress_bar::catch_interrupts(false);
     std::map<pid_t, Running_job> running;
     std::size_t next = 0;
     while ((next < pending.size() && !Progress_bar::interrupted()) || !running.empty()) {
@@ -127,7 +126,7 @@ public:
     }
     write_manifest(all);
     if (Progress_bar::interrupted()) return exit_interrupted;
-    return failures(all) == 0 ? exit_ok : exit_some_failed;
+    return failures() == 0 ? exit_ok : exit_some_failed;
   }
 
 private:
@@ -135,11 +134,20 @@ private:
   fs::path log_path(const Mesh_job& job) const { return records_ / (job.name + ".log"); }
   std::string prefix(const Mesh_job& job) const { return (output_ / job.name).string(); }
 
+  // the record of a mesh an earlier run finished, if it has one
+  void read_record(const Mesh_job& job)
+  {
+    std::ifstream in(record_path(job));
+    if (!in) return;
+    json record = json::parse(in, nullptr, false);
+    if (!record.is_discarded()) records_by_mesh_[job.name] = std::move(record);
+  }
+
   // a finished mesh whose record the batch did not write before it was killed
-  void recover_record(const Mesh_job& job) const
+  void recover_record(const Mesh_job& job)
   {
     const fs::path document = prefix(job) + ".json";
-    if (fs::exists(record_path(job)) || !fs::exists(document)) return;
+    if (!fs::exists(document)) return;
     std::ifstream in(document);
     const json decomposition = json::parse(in, nullptr, false);
     if (decomposition.is_discarded()) return;  // not ours: run the mesh again
@@ -183,7 +191,7 @@ private:
     return pid;
   }
 
-  void wait_for_one(std::map<pid_t, Running_job>& running, bool quiet) const
+  void wait_for_one(std::map<pid_t, Running_job>& running, bool quiet)
   {
     int status = 0;
     struct rusage usage {};
@@ -208,13 +216,14 @@ private:
     const int code = exited ? WEXITSTATUS(status) : -1;
     if (exited && code == exit_interrupted) return;  // stopped with the batch: run again next time
     if (!exited && WTERMSIG(status) == SIGINT) return;
-    const json summary = last_json_line(done.job);
+    const std::vector<std::string> log = log_lines(done.job);
+    const json summary = last_json_line(log);
     if (exited && code == exit_ok && summary.is_object()) {
       record.update({{"status", "ok"}, {"exit_code", 0}, {"faces", summary["faces"]}, {"parts", summary["parts"]},
                      {"reason", ""}});
     } else {
       record.update({{"status", "failed"}, {"exit_code", code}, {"faces", nullptr}, {"parts", nullptr},
-                     {"reason", failure_reason(done.job, status)}});
+                     {"reason", failure_reason(log, status)}});
     }
     write_record(done.job, record);
     if (!quiet)
@@ -222,43 +231,47 @@ private:
                    seconds);
   }
 
-  // the summary `gcd decompose --json` printed, or null
-  json last_json_line(const Mesh_job& job) const
+  // what the child wrote to stdout and stderr
+  std::vector<std::string> log_lines(const Mesh_job& job) const
   {
     std::ifstream in(log_path(job));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+
+  // the summary `gcd decompose --json` printed, or null
+  static json last_json_line(const std::vector<std::string>& log)
+  {
     json last = nullptr;
-    for (std::string line; std::getline(in, line);) {
+    for (const std::string& line : log) {
       json parsed = json::parse(line, nullptr, false);
       if (!parsed.is_discarded() && parsed.is_object()) last = parsed;
     }
     return last;
   }
 
-  std::string failure_reason(const Mesh_job& job, int status) const
+  std::string failure_reason(const std::vector<std::string>& log, int status) const
   {
     if (WIFSIGNALED(status))
       return WTERMSIG(status) == SIGALRM ? "timed out after " + std::to_string(arguments_.timeout) + " s"
                                          : std::string("killed by signal ") + strsignal(WTERMSIG(status));
-    std::ifstream in(log_path(job));
     std::string reason;
-    for (std::string line; std::getline(in, line);)
+    for (const std::string& line : log)
       if (!line.empty()) reason = line;
     return reason.empty() ? "exit code " + std::to_string(WEXITSTATUS(status)) : reason;
   }
 
-  void write_record(const Mesh_job& job, const json& record) const
+  void write_record(const Mesh_job& job, json record)
   {
     write_file_atomically(record_path(job).string(), record.dump() + "\n");
+    records_by_mesh_[job.name] = std::move(record);
   }
 
-  std::size_t failures(const std::vector<Mesh_job>& all) const
+  std::size_t failures() const
   {
     std::size_t count = 0;
-    for (const Mesh_job& job : all) {
-      std::ifstream in(record_path(job));
-      const json record = json::parse(in, nullptr, false);
-      count += !record.is_discarded() && record["status"] != "ok" ? 1 : 0;
-    }
+    for (const auto& entry : records_by_mesh_) count += entry.second["status"] != "ok" ? 1 : 0;
     return count;
   }
 
@@ -267,9 +280,9 @@ private:
     std::ostringstream csv;
     csv << "mesh,input,status,exit_code,seconds,peak_mib,faces,parts,reason\n";
     for (const Mesh_job& job : all) {
-      std::ifstream in(record_path(job));
-      const json record = json::parse(in, nullptr, false);
-      if (record.is_discarded()) continue;
+      const auto found = records_by_mesh_.find(job.name);
+      if (found == records_by_mesh_.end()) continue;
+      const json& record = found->second;
       const auto field = [&](const char* key) {
         const json& value = record[key];
         if (value.is_null()) return std::string();
@@ -288,6 +301,7 @@ private:
   Batch_arguments arguments_;
   fs::path output_;
   fs::path records_;
+  std::map<std::string, json> records_by_mesh_;  // the records of OUT/.gcd-batch, by mesh name
 };
 
 }  // namespace

@@ -21,8 +21,7 @@ Progress_bar::Progress_bar(bool quiet) : shown_(!quiet && isatty(STDERR_FILENO) 
 {
   // The library polls the callback every 0.1 s or so, so a run stops soon after Ctrl-C
   // with its files untouched, where the default action would kill it mid-write.
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  catch_interrupts(true);
 }
 
 Progress_bar::~Progress_bar() { finish(); }
@@ -49,12 +48,12 @@ void Progress_bar::finish()
 
 bool Progress_bar::interrupted() { return interrupt_received != 0; }
 
-void Progress_bar::interrupt_system_calls()
+void Progress_bar::catch_interrupts(bool restart_system_calls)
 {
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = 0;  // no SA_RESTART
+  action.sa_flags = restart_system_calls ? SA_RESTART : 0;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }

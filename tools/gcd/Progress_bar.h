@@ -22,11 +22,12 @@ public:
   bool operator()(double fraction);
   // ends the bar's line, so that what follows starts on a fresh one
   void finish();
-  // whether SIGINT or SIGTERM was received since the bar was made
+  // whether SIGINT or SIGTERM was received since they were caught
   static bool interrupted();
-  // makes SIGINT and SIGTERM interrupt a blocking system call (`gcd batch`'s wait for its
-  // children) instead of restarting it, so that the caller sees them at once
-  static void interrupt_system_calls();
+  // catches SIGINT and SIGTERM for interrupted(), as every bar does. Without
+  // `restart_system_calls` they interrupt a blocking system call (`gcd batch`'s wait for
+  // its children) instead of restarting it, so that the caller sees them at once.
+  static void catch_interrupts(bool restart_system_calls);
 
 private:
   void draw(double fraction);

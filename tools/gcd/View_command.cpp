@@ -79,9 +79,7 @@ void run(const View_arguments& arguments, const Common_options& common)
   const nlohmann::json decomposition = nlohmann::json::parse(read_file(arguments.prefix + ".json"), nullptr, false);
   if (decomposition.is_discarded()) throw Tool_error(exit_bad_input, arguments.prefix + ".json is not JSON");
   const fs::path folder = arguments.folder.empty() ? fs::path(arguments.prefix + "_viewer") : fs::path(arguments.folder);
-  std::error_code error;
-  fs::create_directories(folder, error);
-  if (error) throw Tool_error(exit_cannot_write, "cannot create " + folder.string() + ": " + error.message());
+  make_folders(folder.string());
   const fs::path viewer = viewer_folder();
   write_file_atomically((folder / "index.html").string(), read_file(viewer / "index.html"));
   write_file_atomically((folder / "viewer.js").string(), read_file(viewer / "viewer.js"));
