@@ -11,6 +11,10 @@ option(GCD_SANITIZE         "Build with AddressSanitizer + UBSan"         OFF)
 option(GCD_USE_CCACHE       "Use ccache when it is installed"             ON)
 option(GCD_BUILD_FUZZER     "Build the libFuzzer harness (clang only)"    OFF)
 option(GCD_BUILD_TOOLS      "Build the gcd command-line tool"             ON)
+# AUTO: the Python module is built when pybind11 and a Python with numpy are found; ON: it
+# must be (an error otherwise); OFF: never.
+set(GCD_BUILD_PYTHON AUTO CACHE STRING "Build the Python module cgal_gcd: AUTO, ON or OFF")
+set_property(CACHE GCD_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -101,6 +105,10 @@ endif()
 
 if(GCD_BUILD_TOOLS)
   add_subdirectory(tools/gcd)
+endif()
+
+if(NOT GCD_BUILD_PYTHON STREQUAL "OFF")
+  add_subdirectory(tools/python)
 endif()
 
 if(GCD_BUILD_TESTS)

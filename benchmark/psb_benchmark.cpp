@@ -275,37 +275,7 @@ SM::Indexed_mesh indexed(const Mesh& mesh)
   return m;
 }
 
-struct Scores
-{
-  double rand_index_error = 0., hamming = 0., missing = 0., false_alarm = 0., gce = 0., lce = 0., cut = 0.;
-  std::size_t cut_pairs = 0, humans = 0;
-};
-
-Scores score(const SM::Indexed_mesh& mesh, const std::vector<double>& area, const SM::Labels& labels,
-             const std::vector<SM::Labels>& humans)
-{
-  Scores s;
-  for (const SM::Labels& human : humans) {
-    if (human.size() != labels.size()) continue;
-    ++s.humans;
-    s.rand_index_error += SM::rand_index_error(labels, human);
-    const SM::Hamming h = SM::hamming_distance(labels, human, area);
-    s.hamming += h.distance;
-    s.missing += h.missing_rate;
-    s.false_alarm += h.false_alarm_rate;
-    const SM::Consistency c = SM::consistency_errors(labels, human);
-    s.gce += c.global;
-    s.lce += c.local;
-    if (const auto cd = SM::cut_discrepancy(mesh, labels, human)) {
-      s.cut += cd->value;
-      ++s.cut_pairs;
-    }
-  }
-  const double n = double(std::max<std::size_t>(s.humans, 1));
-  for (double* v : {&s.rand_index_error, &s.hamming, &s.missing, &s.false_alarm, &s.gce, &s.lce}) *v /= n;
-  s.cut = s.cut_pairs ? s.cut / double(s.cut_pairs) : std::nan("");
-  return s;
-}
+using Scores = SM::Scores;
 
 // One line of per_model.csv: a model segmented by a method, and its scores.
 struct Model_result
@@ -436,7 +406,7 @@ void run_model(const Options& options, std::size_t id, std::ofstream& per_model,
     result.run = run_in_child(method, options.gcd, off, seg);
     const SM::Labels labels = result.run.ok ? read_labels(seg) : SM::Labels();
     result.scored = result.run.ok && labels.size() == result.faces;
-    result.scores = result.scored ? score(indexed_mesh, area, labels, humans) : Scores();
+    result.scores = result.scored ? SM::mean_scores(indexed_mesh, area, labels, humans) : Scores();
     result.parts = std::set<std::size_t>(labels.begin(), labels.end()).size();
     const std::string line = csv_line([&](const Column& column) { return column.value(result); });
     per_model << line << std::flush;

@@ -14,16 +14,19 @@ packages=(
 # tests, which run the generator, ask for it too. `--fuzzer` adds clang and its libFuzzer
 # runtime (scripts/fuzz.sh). `--viewer` adds Node.js with npm (scripts/install_viewer.sh
 # installs the viewer's npm packages) and Chromium for the viewer's browser test.
+# `--python` adds what the Python module builds and is tested with: pybind11, numpy, pytest,
+# and Dask distributed for its data-set runner (tools/python).
 for argument in "$@"; do
   case "$argument" in
     --report) packages+=(python3 python3-matplotlib) ;;
     --fuzzer) packages+=(clang libclang-rt-14-dev) ;;
+    --python) packages+=(python3 python3-dev python3-numpy pybind11-dev python3-pytest python3-distributed python3-dask) ;;
     --viewer)
       packages+=(chromium)
       # Debian's nodejs and npm, unless a Node.js with its npm is there already (this kind of
       # machine ships one whose nodejs package conflicts with Debian's npm)
       if ! command -v node > /dev/null || ! command -v npm > /dev/null; then packages+=(nodejs npm); fi ;;
-    *) echo "usage: scripts/install_dependencies.sh [--report] [--fuzzer] [--viewer]" >&2; exit 2 ;;
+    *) echo "usage: scripts/install_dependencies.sh [--report] [--fuzzer] [--viewer] [--python]" >&2; exit 2 ;;
   esac
 done
 

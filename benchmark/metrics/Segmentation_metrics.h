@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <optional>
@@ -255,6 +256,42 @@ inline std::optional<Cut_discrepancy> cut_discrepancy(const Indexed_mesh& mesh, 
   const double radius = average_radius(mesh);
   cd.value = radius > 0. ? cd.mean_distance / radius : std::numeric_limits<double>::infinity();
   return cd;
+}
+
+/// A model's scores: each metric's mean over the reference segmentations of its face count
+/// (the cut discrepancy's over the pairs that give one; NaN when none does).
+struct Scores
+{
+  double rand_index_error = 0., hamming = 0., missing = 0., false_alarm = 0., gce = 0., lce = 0., cut = 0.;
+  std::size_t cut_pairs = 0, humans = 0;  ///< the pairs with a cut discrepancy; the references compared
+};
+
+/// The scores of `labels` against every segmentation of `humans` that has as many faces;
+/// `area` is the area of each face.
+inline Scores mean_scores(const Indexed_mesh& mesh, const std::vector<double>& area, const Labels& labels,
+                          const std::vector<Labels>& humans)
+{
+  Scores s;
+  for (const Labels& human : humans) {
+    if (human.size() != labels.size()) continue;
+    ++s.humans;
+    s.rand_index_error += rand_index_error(labels, human);
+    const Hamming h = hamming_distance(labels, human, area);
+    s.hamming += h.distance;
+    s.missing += h.missing_rate;
+    s.false_alarm += h.false_alarm_rate;
+    const Consistency c = consistency_errors(labels, human);
+    s.gce += c.global;
+    s.lce += c.local;
+    if (const auto cd = cut_discrepancy(mesh, labels, human)) {
+      s.cut += cd->value;
+      ++s.cut_pairs;
+    }
+  }
+  const double n = double(std::max<std::size_t>(s.humans, 1));
+  for (double* v : {&s.rand_index_error, &s.hamming, &s.missing, &s.false_alarm, &s.gce, &s.lce}) *v /= n;
+  s.cut = s.cut_pairs ? s.cut / double(s.cut_pairs) : std::nan("");
+  return s;
 }
 
 }  // namespace Segmentation_metrics

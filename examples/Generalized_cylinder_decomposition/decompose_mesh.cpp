@@ -2,7 +2,7 @@
 //
 //   decompose_mesh [INPUT] [OUTPUT_PREFIX]
 //
-// INPUT is an OFF, OBJ, PLY or STL polygon mesh or polygon soup (default: the bundled
+// INPUT is an OFF, OBJ, PLY, STL or GOCAD (.ts) polygon mesh or polygon soup (default: the bundled
 // data/t_junction.off), brought to a triangle mesh by CGAL's repairs (see
 // read_and_repair_mesh(); each repair done is printed). Writes OUTPUT_PREFIX.ply (default
 // prefix: "decomposition"), the mesh with each face coloured by its part, and

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <limits>
 #include <vector>
 
 namespace {
@@ -171,6 +172,76 @@ TEST(Greedy_set_cover_solver, CoversEverythingAndIsNoBetterThanTheOptimum)
       EXPECT_LE(result.covers[0].cost, harmonic * exact[0].cost + 1e-12) << "trial " << trial;
     }
   }
+}
+
+// Runs of 1 to 4 consecutive elements of [first, last) as sets, with costs that vary.
+void add_runs(Instance& instance, std::size_t first, std::size_t last)
+{
+  for (std::size_t start = first; start < last; ++start)
+    for (std::size_t length = 1; length <= 4 && start + length <= last; ++length) {
+      std::vector<std::size_t> set;
+      for (std::size_t e = start; e < start + length; ++e) set.push_back(e);
+      instance.sets.push_back(set);
+      instance.costs.push_back(1. + 0.1 * double((start * 7 + length * 3) % 5) - 0.15 * double(length));
+    }
+}
+
+// The cheapest exact cover of [first, last) by the runs of `add_runs`, by dynamic
+// programming along the elements (independent of the solver).
+double cheapest_runs(std::size_t first, std::size_t last)
+{
+  std::vector<double> best(last - first + 1, std::numeric_limits<double>::infinity());
+  best[0] = 0.;
+  for (std::size_t end = first + 1; end <= last; ++end)
+    for (std::size_t length = 1; length <= 4 && end >= first + length; ++length) {
+      const std::size_t start = end - length;
+      const double cost = 1. + 0.1 * double((start * 7 + length * 3) % 5) - 0.15 * double(length);
+      best[end - first] = std::min(best[end - first], best[start - first] + cost);
+    }
+  return best.back();
+}
+
+// A line of 300 elements has more exact covers than atoms in the universe; the remainder
+// left by a chosen run is a suffix of the line, which the search meets again and again.
+TEST(Exact_cover_solver, ReusesWhatItFoundOfTheSameElementsLeft)
+{
+  Instance line;
+  line.elements = 300;
+  add_runs(line, 0, 300);
+  const GCD::Set_cover_result result = GCD::Exact_cover_solver(1, 20000)(line.elements, line.sets, line.costs);
+  ASSERT_TRUE(result.proven_optimal) << result.explored_nodes << " nodes";
+  ASSERT_EQ(result.covers.size(), 1u);
+  EXPECT_NEAR(result.covers[0].cost, cheapest_runs(0, 300), 1e-9);
+}
+
+// A centre joined by one set to the first and the middle element of eight arms: once the
+// set is chosen, the arms fall into sixteen groups that no set links, each searched on its
+// own (1,987 nodes) instead of in combination (11,198 nodes when the groups are not split).
+TEST(Exact_cover_solver, SearchesTheGroupsLeftApartOnTheirOwn)
+{
+  Instance star;
+  const std::size_t arms = 8, length = 40;
+  star.elements = 1 + arms * length;
+  std::vector<std::size_t> hub{0};
+  for (std::size_t a = 0; a < arms; ++a) {
+    add_runs(star, 1 + a * length, 1 + (a + 1) * length);
+    hub.push_back(1 + a * length);
+    hub.push_back(1 + a * length + length / 2);
+  }
+  star.sets.push_back(hub);
+  star.costs.push_back(2.5);
+  star.sets.push_back({0});
+  star.costs.push_back(0.7);
+  double with_hub = 2.5, alone = 0.7;
+  for (std::size_t a = 0; a < arms; ++a) {
+    const std::size_t first = 1 + a * length, middle = first + length / 2, last = first + length;
+    with_hub += cheapest_runs(first + 1, middle) + cheapest_runs(middle + 1, last);
+    alone += cheapest_runs(first, last);
+  }
+  const GCD::Set_cover_result result = GCD::Exact_cover_solver(1, 5000)(star.elements, star.sets, star.costs);
+  ASSERT_TRUE(result.proven_optimal) << result.explored_nodes << " nodes";
+  ASSERT_EQ(result.covers.size(), 1u);
+  EXPECT_NEAR(result.covers[0].cost, std::min(with_hub, alone), 1e-9);
 }
 
 TEST(Cover_solvers, RefuseBadInput)

@@ -13,6 +13,8 @@
 #include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/IO/GOCAD.h>
+#include <CGAL/IO/STL.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <gtest/gtest.h>
@@ -560,7 +562,7 @@ TEST(UnusualInput, DuplicatedFaces)
   expect_decomposed(r.mesh, path);
 }
 
-TEST(UnusualInput, ObjAndStlFiles)
+TEST(UnusualInput, ObjStlAndGocadFiles)
 {
   const Mesh mesh = Synthetic_shapes::t_junction().mesh;
   std::vector<Point_3> points;
@@ -575,8 +577,11 @@ TEST(UnusualInput, ObjAndStlFiles)
   stl.precision(17);
   CGAL::IO::write_STL(stl, points, polygons, CGAL::parameters::use_binary_mode(false));
   const std::string stl_path = write_file("t_junction.stl", stl.str());
+  std::ostringstream gocad;
+  CGAL::IO::write_GOCAD(gocad, points, polygons, CGAL::parameters::stream_precision(17));
+  const std::string gocad_path = write_file("t_junction.ts", gocad.str());
   const Decomposed original = decompose(mesh);
-  for (const std::string& path : {obj_path, stl_path}) {
+  for (const std::string& path : {obj_path, stl_path, gocad_path}) {
     const Read r = read(path);
     ASSERT_TRUE(r.ok) << path << ": " << r.report.error;
     EXPECT_EQ(num_faces(r.mesh), num_faces(mesh));

@@ -71,7 +71,7 @@ bool is_mesh_file(const fs::path& path)
 {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  return extension == ".off" || extension == ".obj" || extension == ".ply" || extension == ".stl";
+  return extension == ".off" || extension == ".obj" || extension == ".ply" || extension == ".stl" || extension == ".ts";
 }
 
 // the meshes of `folder` in name order; two files of the same stem keep their extension
@@ -310,7 +310,7 @@ void add_batch_command(CLI::App& app, Common_options& common)
 {
   auto arguments = std::make_shared<Batch_arguments>();
   CLI::App* command = app.add_subcommand(
-      "batch", "decompose every mesh of a folder (.off, .obj, .ply, .stl), each in a process of its own; resumable; "
+      "batch", "decompose every mesh of a folder (.off, .obj, .ply, .stl, .ts), each in a process of its own; resumable; "
                "OUT/manifest.csv lists what was done, its time and why a mesh failed");
   command->add_option("DIR", arguments->folder, "the folder of meshes")->required()->check(CLI::ExistingDirectory);
   command->add_option("-o,--output", arguments->output, "the folder of the outputs, made if needed")->required();

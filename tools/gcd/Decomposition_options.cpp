@@ -60,7 +60,7 @@ void add_decomposition_options(CLI::App& command, Decomposition_options& options
 void add_mesh_argument(CLI::App& command, const std::string& name, std::string& path)
 {
   // not CLI::ExistingFile: a missing file is bad input (exit code 1), not bad usage
-  command.add_option(name, path, "a mesh or polygon soup: .off, .obj, .ply or .stl")->required();
+  command.add_option(name, path, "a mesh or polygon soup: .off, .obj, .ply, .stl or .ts")->required();
 }
 
 std::vector<std::string> as_arguments(const Decomposition_options& options)

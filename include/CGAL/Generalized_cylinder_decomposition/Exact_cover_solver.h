@@ -24,7 +24,10 @@ The default solver of the decomposition: the minimum-cost exact cover, in which 
 element is in exactly one chosen set, by Knuth's Algorithm X on dancing links with
 branch and bound. It can enumerate the `k` cheapest exact covers. The problem is first
 cut into its independent parts (elements that no chain of sets links, such as the
-components of a mesh), each searched on its own. After `node_budget` search nodes in a
+components of a mesh), each searched on its own; so is, at every node of the search, each
+group of the elements left that the sets left no longer link (once the chosen sets have
+cut a shape in pieces), and what the search of a set of elements left found is reused
+when another branch leaves the same elements. After `node_budget` search nodes in a
 part, its search stops with the best covers found, flagged as not proven optimal.
 
 \cgalModels `CoverSolver`

@@ -9,6 +9,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/IO/Mesh_repair_report.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/file_prechecks.h>
 
+#include <CGAL/IO/GOCAD.h>
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -47,6 +48,7 @@ bool read_polygon_soup_from(std::istream& in, const std::string& format, std::ve
   if (format == "obj") return CGAL::IO::read_OBJ(in, points, polygons);
   if (format == "ply") return CGAL::IO::read_PLY(in, points, polygons);
   if (format == "stl") return CGAL::IO::read_STL(in, points, polygons);
+  if (format == "ts") return CGAL::IO::read_GOCAD(in, points, polygons);
   return false;
 }
 
@@ -144,8 +146,9 @@ void repair_mesh(PolygonMesh& mesh, Mesh_repair_report& report)
 /*!
 \ingroup PkgGeneralizedCylinderDecompositionRef
 
-reads a polygon mesh or polygon soup in the format `format` (`"off"`, `"obj"`, `"ply"` or
-`"stl"`) from `in`, and brings it to a triangle mesh that
+reads a polygon mesh or polygon soup in the format `format` (`"off"`, `"obj"`, `"ply"`,
+`"stl"` or `"ts"`, GOCAD's; every format CGAL 5.5 reads without a library of its own:
+VTK's and 3MF's need VTK and lib3mf) from `in`, and brings it to a triangle mesh that
 `CGAL::generalized_cylinder_decomposition()` takes, with CGAL's own repairs, in this
 order: the polygons naming a missing vertex or a non-finite point removed,
 `Polygon_mesh_processing::repair_polygon_soup()` (duplicate points merged, degenerate and
@@ -208,8 +211,8 @@ bool read_and_repair_mesh(std::istream& in, std::size_t size, const std::string&
 /*!
 \ingroup PkgGeneralizedCylinderDecompositionRef
 
-reads the file `filename`, whose format its extension gives (`.off`, `.obj`, `.ply` or
-`.stl`, in any case), and repairs it as the stream version of `read_and_repair_mesh()`
+reads the file `filename`, whose format its extension gives (`.off`, `.obj`, `.ply`,
+`.stl` or `.ts`, in any case), and repairs it as the stream version of `read_and_repair_mesh()`
 does.
 */
 template <class PolygonMesh>
@@ -218,8 +221,8 @@ bool read_and_repair_mesh(const std::string& filename, PolygonMesh& mesh, Mesh_r
   report = Mesh_repair_report();
   std::string format = filename.substr(std::min(filename.size(), filename.find_last_of('.') + 1));
   std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (format != "off" && format != "obj" && format != "ply" && format != "stl") {
-    report.error = "the file name does not end with .off, .obj, .ply or .stl";
+  if (format != "off" && format != "obj" && format != "ply" && format != "stl" && format != "ts") {
+    report.error = "the file name does not end with .off, .obj, .ply, .stl or .ts";
     return false;
   }
   std::ifstream in(filename, std::ios::binary);

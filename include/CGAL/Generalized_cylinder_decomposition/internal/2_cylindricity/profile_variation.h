@@ -135,15 +135,17 @@ inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, s
   return samples;
 }
 
-// Largest distance from a sample of `from` to the polyline of `to`. The search for the
-// nearest segment starts where the previous sample found it and stops as soon as the
-// sample cannot raise the maximum (Taha and Hanbury's early break): exact, and close to
-// linear for similar curves.
-inline double directed_hausdorff(const Rectified_curve& from, const Rectified_curve& to)
+// Largest distance from a sample of `from` to the polyline of `to`, or `at_least` when no
+// sample is farther than that. The search for the nearest segment starts where the
+// previous sample found it and stops as soon as the sample cannot raise the maximum (Taha
+// and Hanbury's early break): exact, and close to linear for similar curves; the sooner
+// the larger `at_least` is, which a caller that only needs the largest of several
+// distances passes as the largest found so far.
+inline double directed_hausdorff(const Rectified_curve& from, const Rectified_curve& to, double at_least = 0.)
 {
   const std::size_t n = to.samples.size();
   const std::size_t segments = to.closed ? n : (n > 1 ? n - 1 : 1);
-  double maximum = 0.;
+  double maximum = at_least * at_least;
   std::size_t hint = 0;
   for (const Vec2& p : from.samples) {
     double minimum = std::numeric_limits<double>::infinity();
@@ -161,12 +163,14 @@ inline double directed_hausdorff(const Rectified_curve& from, const Rectified_cu
     }
     maximum = std::max(maximum, minimum);
   }
-  return std::sqrt(maximum);
+  // `at_least` itself, not the root of its square, which may differ from it in the last bit
+  return maximum > at_least * at_least ? std::sqrt(maximum) : at_least;
 }
 
-inline double hausdorff_distance(const Rectified_curve& a, const Rectified_curve& b)
+// The Hausdorff distance between the curves, or `at_least` when they are no farther apart
+inline double hausdorff_distance(const Rectified_curve& a, const Rectified_curve& b, double at_least = 0.)
 {
-  return std::max(directed_hausdorff(a, b), directed_hausdorff(b, a));
+  return directed_hausdorff(b, a, directed_hausdorff(a, b, at_least));
 }
 
 // The cyclic offset m minimizing the sum of squared distances from a[k] to b[k + m].
@@ -277,7 +281,9 @@ Profile_variation profile_variation(const std::vector<Section_points>& sections,
     for (std::size_t i = first + 1; i < last; ++i) {
       const double lambda = span > 0. ? (arc_length[i] - arc_length[first]) / span
                                       : double(i - first) / double(last - first);
-      const double error = hausdorff_distance(curves[i], interpolate(curves[first], curves[last], offset, lambda));
+      // only a section farther than the worst so far matters: the others stop early
+      const double error =
+          hausdorff_distance(curves[i], interpolate(curves[first], curves[last], offset, lambda), worst.second);
       if (error > worst.second) worst = {i, error};
     }
     return worst;
