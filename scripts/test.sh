@@ -46,7 +46,7 @@ if [ "$run_sanitizers" -eq 1 ]; then
   # The gcd tool is left out of this stage for CI's time: it would add minutes of CPU to
   # the build. The README ("From the command line") says how to run its tests sanitized.
   # The Python module too: a sanitized module needs the sanitizers' runtimes preloaded into
-  # the interpreter, which has not been run through yet (the README's "From Python").
+  # the interpreter (the README's "From Python" gives the commands).
   cmake -S . -B build/sanitize $(generator_for build/sanitize) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGCD_SANITIZE=ON \
         -DGCD_BUILD_EXAMPLES=OFF -DGCD_BUILD_TOOLS=OFF -DGCD_BUILD_PYTHON=OFF -DGCD_BUILD_TESTS=ON -DGCD_BUILD_BENCHMARKS=OFF
   cmake --build build/sanitize -j "$jobs"
