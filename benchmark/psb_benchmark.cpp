@@ -24,6 +24,7 @@
 
 #include "Child_process.h"
 #include "Default_decomposition.h"
+#include "metrics/Indexed_mesh_of.h"
 #include "metrics/Segmentation_metrics.h"
 
 #include <CGAL/generalized_cylinder_decomposition.h>
@@ -259,22 +260,6 @@ Run run_in_child(const std::string& method, const Gcd_settings& gcd, const fs::p
   return run;
 }
 
-SM::Indexed_mesh indexed(const Mesh& mesh)
-{
-  SM::Indexed_mesh m;
-  for (auto v : vertices(mesh)) {
-    const auto& p = mesh.point(v);
-    m.points.push_back({p.x(), p.y(), p.z()});
-  }
-  for (face_descriptor f : faces(mesh)) {
-    std::array<std::size_t, 3> face{};
-    int k = 0;
-    for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) face[k++] = std::size_t(v);
-    m.faces.push_back(face);
-  }
-  return m;
-}
-
 using Scores = SM::Scores;
 
 // One line of per_model.csv: a model segmented by a method, and its scores.
@@ -396,9 +381,8 @@ void run_model(const Options& options, std::size_t id, std::ofstream& per_model,
   result.id = id;
   result.faces = num_faces(mesh);
   const std::vector<SM::Labels> humans = read_humans(options.data / "seg" / std::to_string(id), result.human_parts);
-  const SM::Indexed_mesh indexed_mesh = indexed(mesh);
-  std::vector<double> area;
-  for (face_descriptor f : faces(mesh)) area.push_back(CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, mesh)));
+  const SM::Indexed_mesh indexed_mesh = SM::indexed_mesh_of(mesh);
+  const std::vector<double> area = SM::face_areas_of(mesh);
   for (const std::string& method : options.methods) {
     fs::create_directories(options.out / method);
     const fs::path seg = options.out / method / (std::to_string(id) + ".seg");

@@ -5,6 +5,7 @@
 #include "Mesh_arrays.h"
 #include "Run_control.h"
 
+#include "metrics/Indexed_mesh_of.h"
 #include "metrics/Segmentation_metrics.h"
 
 #include <pybind11/numpy.h>
@@ -39,19 +40,8 @@ py::dict segmentation_metrics(const py::array& vertices, const py::array& faces,
                               const py::list& humans)
 {
   const Mesh mesh = mesh_from_arrays(vertices, faces);
-  SM::Indexed_mesh indexed;
-  for (const auto& p : mesh.points()) indexed.points.push_back({p.x(), p.y(), p.z()});
-  std::vector<double> area;
-  for (auto f : CGAL::faces(mesh)) {
-    std::array<std::size_t, 3> triangle{};
-    int k = 0;
-    for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) triangle[k++] = v.idx();
-    indexed.faces.push_back(triangle);
-    const auto& p = mesh.points();
-    area.push_back(std::sqrt(CGAL::to_double(CGAL::squared_area(p[Mesh::Vertex_index(triangle[0])],
-                                                                  p[Mesh::Vertex_index(triangle[1])],
-                                                                  p[Mesh::Vertex_index(triangle[2])]))));
-  }
+  const SM::Indexed_mesh indexed = SM::indexed_mesh_of(mesh);
+  const std::vector<double> area = SM::face_areas_of(mesh);
   const SM::Labels evaluated = labels_of(labels, "labels", indexed.faces.size());
   std::vector<SM::Labels> references;
   for (std::size_t i = 0; i < humans.size(); ++i)
