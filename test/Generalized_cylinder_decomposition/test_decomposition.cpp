@@ -644,3 +644,42 @@ TEST(Axis_sections, ResamplingOnTheEndsKeepsBothEnds)
   EXPECT_NEAR(GI::norm(GI::sub(inside.front().point, GI::Vec3{0.125, 0., 0.})), 0., 1e-12);
   EXPECT_NEAR(GI::norm(GI::sub(inside.back().point, GI::Vec3{1., 0.875, 0.})), 0., 1e-12);
 }
+
+// A gap cut once and kept gives the sections cutting it again gives, to the last bit:
+// the merge trials that meet it again measure what they would have measured; past its
+// budget the cache cuts and keeps nothing.
+TEST(Gap_section_cache, AGapKeptIsTheGapCutAgain)
+{
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::straight_tube();
+  const GCD::Profile_slicer<Mesh> slicer(shape.mesh);
+  using Section = GI::Dense_section<Kernel>;
+  const auto cut = [&](const GI::Vec3& p, const GI::Vec3& t) {
+    Section s;
+    EXPECT_TRUE((GI::cut_dense_section<GCD::Profile_slicer<Mesh>, Kernel>(slicer, p, t, s)));
+    return s;
+  };
+  // tilted a little, so that the Hermite curve between them bends
+  const Section a = cut({0.01, 0., 0.2}, GI::normalized({0.1, 0., 1.}));
+  const Section b = cut({-0.01, 0.02, 0.8}, GI::normalized({0., -0.1, 1.}));
+  const double spacing = 0.02;
+  const std::vector<Section> reference = GI::gap_sections(slicer, a, b, spacing);
+  ASSERT_GT(reference.size(), 10u);
+  const auto expect_same = [&](const std::vector<Section>& sections) {
+    ASSERT_EQ(sections.size(), reference.size());
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+      EXPECT_EQ(sections[i].section.points, reference[i].section.points);
+      EXPECT_EQ(sections[i].section.axis_point, reference[i].section.axis_point);
+      EXPECT_EQ(sections[i].faces, reference[i].faces);
+    }
+  };
+  GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> cache(slicer, spacing);
+  expect_same(cache(a, b));
+  EXPECT_EQ(cache.size(), 1u);
+  expect_same(cache(a, b));
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_TRUE(cache(a, a).empty());
+  GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> no_room(slicer, spacing, 0);
+  expect_same(no_room(a, b));
+  EXPECT_EQ(no_room.size(), 0u);
+}
+

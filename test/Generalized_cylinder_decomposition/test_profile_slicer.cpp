@@ -3,6 +3,7 @@
 #include "Synthetic_shapes.h"
 
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/Plane_section_walker.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
@@ -284,6 +285,48 @@ TEST(Profile_slicer, EveryProfileOfJunctionsIsWellFormed)
       }
     }
   }
+}
+
+// The walker steps across an edge evaluating only the side of the apex it meets; the
+// segment it steps to must be the one face_segment() finds with all three sides, in
+// both directions, on planes through vertices (a plane z = k through a ring of them) and
+// at random angles.
+TEST(Plane_section_walker, SteppingAcrossAnEdgeFindsTheFacesOwnSegment)
+{
+  using Walker =
+      GCD::internal::Plane_section_walker<Mesh, Slicer::Vertex_point_map, Kernel, Slicer::Face_index_map>;
+  const auto same_node = [](const Walker::Node& a, const Walker::Node& b) {
+    return a.vertex == b.vertex && a.halfedge == b.halfedge;
+  };
+  std::size_t steps = 0;
+  for (const auto& shape : {Synthetic_shapes::t_junction(), Synthetic_shapes::straight_tube(64)}) {
+    const Slicer slicer(shape.mesh);
+    for (int i = 0; i < 12; ++i) {
+      const double angle = 0.53 * i;
+      const Plane_3 plane = i == 0 ? Plane_3(0., 0., 1., -shape.mesh.point(*shape.mesh.vertices().begin()).z())
+                                   : Plane_3(Point_3(0.02 * i - 0.1, 0.01 * i, 0.03 * i - 0.15),
+                                             Kernel::Vector_3(std::cos(angle), std::sin(angle), 0.4 - 0.07 * i));
+      const Kernel kernel;
+      const Walker walker(shape.mesh, slicer.vertex_point_map(), kernel, plane, slicer.face_index_map());
+      for (auto f : faces(shape.mesh)) {
+        const auto segment = walker.face_segment(f);
+        if (!segment) continue;
+        for (const bool forward : {true, false}) {
+          const Walker::Node& node = forward ? segment->target : segment->source;
+          if (node.is_vertex()) continue;
+          const auto stepped = walker.adjacent(*segment, forward);
+          const auto found = walker.face_segment(shape.mesh.face(shape.mesh.opposite(node.halfedge)));
+          ASSERT_EQ(bool(stepped), bool(found)) << shape.name << " plane " << i;
+          if (!found) continue;
+          ++steps;
+          EXPECT_EQ(stepped->face, found->face);
+          EXPECT_TRUE(same_node(stepped->source, found->source)) << shape.name << " plane " << i;
+          EXPECT_TRUE(same_node(stepped->target, found->target)) << shape.name << " plane " << i;
+        }
+      }
+    }
+  }
+  EXPECT_GT(steps, 1000u);
 }
 
 TEST(Profile_slicer, RefusesWhatItCannotTake)

@@ -37,7 +37,9 @@ public:
   Evaluation operator()(const Slicer& slicer, const PointRange& axis, double normalization_length) const;
 
   /*!
-  measures the cylinder described by `sections`, a range of `Section` ordered along its axis.
+  measures the cylinder described by `sections`, a forward range of `Section` ordered
+  along its axis. The decomposition passes a view over the sections it holds, so a model
+  copies the sections it keeps in its evaluation.
   */
   template <class SectionRange>
   Evaluation operator()(const SectionRange& sections, double normalization_length) const;

@@ -233,7 +233,7 @@ public:
     std::optional<Profile> nearest;
     double nearest_distance = std::numeric_limits<double>::infinity();
     bool nearest_encloses = false;
-    std::unordered_set<std::size_t> faces_seen;
+    std::vector<std::size_t> faces_seen;  // sorted: a few profiles, searched by every ray after them
     for (int k = 0; k < directions; ++k) {
       const double angle = 2. * 3.14159265358979323846 * k / directions;
       const internal::Vec3 d = internal::add(internal::scale(frame.u, std::cos(angle)),
@@ -243,10 +243,11 @@ public:
       if (!hit) continue;
       const Point_3* hit_point = boost::get<Point_3>(&hit->first);
       const Point_3 start = hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hit->first).source();
-      if (faces_seen.count(get(face_index_, hit->second))) continue;
+      if (std::binary_search(faces_seen.begin(), faces_seen.end(), get(face_index_, hit->second))) continue;
       std::optional<Profile> profile = profile_from(plane, start, hit->second);
       if (!profile) continue;
-      for (face_descriptor f : profile->faces) faces_seen.insert(get(face_index_, f));
+      for (face_descriptor f : profile->faces) faces_seen.push_back(get(face_index_, f));
+      std::sort(faces_seen.begin(), faces_seen.end());
       const double distance = internal::norm(internal::sub(internal::to_array(start), c));
       const bool around = profile->closed && internal::winding_number(*profile, frame, c) != 0;
       const bool better = (around && !nearest_encloses) ||
@@ -257,8 +258,8 @@ public:
         nearest_encloses = around;
       }
       // The first hit along any ray is on the innermost loop that encloses the point, if
-      // that loop encloses it at all.
-      if (k == 0 && around) break;
+      // that loop encloses it at all: the other rays can only find loops that do not.
+      if (around) break;
     }
     if (encloses) *encloses = nearest_encloses;
     return nearest;

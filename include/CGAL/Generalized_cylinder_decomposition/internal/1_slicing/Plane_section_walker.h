@@ -173,15 +173,7 @@ public:
   std::optional<Segment> adjacent(const Segment& segment, bool forward) const
   {
     const Node& node = forward ? segment.target : segment.source;
-    if (!node.is_vertex()) {
-      const face_descriptor f = face(opposite(node.halfedge, tm_), tm_);
-      if (f == Graph_traits::null_face()) return std::nullopt;
-      std::optional<Segment> other = face_segment(f);
-      if (!other) return std::nullopt;
-      const Node& joined = forward ? other->source : other->target;
-      if (joined.is_vertex() || edge(joined.halfedge, tm_) != edge(node.halfedge, tm_)) return std::nullopt;
-      return other;
-    }
+    if (!node.is_vertex()) return across_edge(node.halfedge, forward);
     return adjacent_at_vertex(segment, node.vertex, forward);
   }
 
@@ -338,6 +330,33 @@ private:
       if (joined.is_vertex() && joined.vertex == v) return candidate;
     }
     return std::nullopt;
+  }
+
+  // The segment of the face across the crossing at `crossed`, the same as face_segment()
+  // of that face gives. The crossed edge's ends are strictly on both sides, so only the
+  // apex's side is evaluated: a section step costs one predicate instead of three.
+  std::optional<Segment> across_edge(halfedge_descriptor crossed, bool forward) const
+  {
+    const halfedge_descriptor entry = opposite(crossed, tm_);
+    const face_descriptor f = face(entry, tm_);
+    if (f == Graph_traits::null_face()) return std::nullopt;
+    // forward, `entry` goes from the positive to the negative side; backward, the reverse
+    const halfedge_descriptor to_apex = next(entry, tm_), from_apex = next(to_apex, tm_);
+    const Oriented_side apex = side(target(to_apex, tm_));
+    const Oriented_side entered = forward ? ON_NEGATIVE_SIDE : ON_POSITIVE_SIDE;
+    Segment segment;
+    segment.face = f;
+    Node& joined = forward ? segment.source : segment.target;
+    Node& leaving = forward ? segment.target : segment.source;
+    joined.halfedge = entry;
+    if (apex == ON_ORIENTED_BOUNDARY) {
+      leaving.vertex = target(to_apex, tm_);
+      leaving.halfedge = to_apex;
+    } else {
+      // the section leaves through the edge whose ends are on both sides
+      leaving.halfedge = apex == entered ? from_apex : to_apex;
+    }
+    return segment;
   }
 
   halfedge_descriptor halfedge_to(vertex_descriptor v, face_descriptor f) const

@@ -277,7 +277,9 @@ Profile_variation profile_variation(const std::vector<Section_points>& sections,
   const auto worst_between = [&](std::size_t first, std::size_t last) {
     const std::size_t offset = best_cyclic_offset(curves[first], curves[last]);
     const double span = arc_length[last] - arc_length[first];
-    std::pair<std::size_t, double> worst{first, 0.};
+    // A section within the tolerance is never inserted, so how far within does not
+    // matter: the search starts at the tolerance, and sections nearer stop early.
+    std::pair<std::size_t, double> worst{first, tolerance};
     for (std::size_t i = first + 1; i < last; ++i) {
       const double lambda = span > 0. ? (arc_length[i] - arc_length[first]) / span
                                       : double(i - first) / double(last - first);

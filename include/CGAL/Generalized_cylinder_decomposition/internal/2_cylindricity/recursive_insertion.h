@@ -40,7 +40,8 @@ struct Unbounded
 };
 
 // `worst_between(a, b)` returns the index strictly between a and b that is worst
-// approximated from a and b, with its error (an error of 0 when there is none).
+// approximated from a and b, with its error (an error of 0 when there is none). Only an
+// error above `tolerance` is taken, so where none is, any error up to it may be returned.
 template <class WorstBetween, class Reached = Unbounded>
 Insertion recursive_insertion(std::size_t first, std::size_t last, double tolerance, WorstBetween worst_between,
                               Reached reached = Reached())

@@ -185,8 +185,8 @@ std::vector<typename Slicer::face_descriptor> covered_faces(const Slicer& slicer
     for (auto h : halfedges_around_face(halfedge(f, tm), tm)) {
       const face_descriptor g = face(opposite(h, tm), tm);
       if (g == boost::graph_traits<std::decay_t<decltype(tm)>>::null_face()) continue;
-      if (seen.count(get(face_index, g)) || !inside(g)) continue;
-      seen.insert(get(face_index, g));
+      // a face found outside stays outside: it is looked at once, from whichever side
+      if (!seen.insert(get(face_index, g)).second || !inside(g)) continue;
       covered.push_back(g);
       pending.push_back(g);
     }

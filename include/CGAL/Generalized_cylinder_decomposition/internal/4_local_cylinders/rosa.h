@@ -124,10 +124,14 @@ std::optional<Normal_moments> normal_moments(const Slicer& slicer, const typenam
       [&](const typename Slicer::Point_3& a, const typename Slicer::Point_3& b, typename Slicer::face_descriptor f) {
         const double length = norm(sub(to_array(b), to_array(a)));
         const Vec3& n = normals[get(slicer.face_index_map(), f)];
-        const Eigen::Vector3d e(n[0], n[1], n[2]);
         moments.weight += length;
-        moments.first += length * e;
-        moments.second += length * e * e.transpose();
+        // written out: the products of Eigen's length * e * e.transpose(), in its order,
+        // without the temporary matrix it evaluates the outer product into per segment
+        for (int i = 0; i < 3; ++i) {
+          const double weighted = length * n[i];
+          moments.first(i) += weighted;
+          for (int j = 0; j < 3; ++j) moments.second(i, j) += weighted * n[j];
+        }
         ++moments.segments;
       });
   if (!found) return std::nullopt;

@@ -17,6 +17,8 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/polyline.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
+#include <boost/range/adaptor/transformed.hpp>
+
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -80,11 +82,11 @@ typename Measure::Evaluation measure_sections(const Measure& measure,
                                               double normalization_length,
                                               double bound = std::numeric_limits<double>::infinity())
 {
-  using Plain_sections = std::vector<Cross_section<GeomTraits>>;
-  Plain_sections plain;
-  plain.reserve(sections.size());
-  for (const auto& s : sections) plain.push_back(s.section);
-  if (plain.size() < 2) return typename Measure::Evaluation();
+  if (sections.size() < 2) return typename Measure::Evaluation();
+  // a view, not a copy: the measure copies what it keeps
+  const auto plain = boost::adaptors::transform(
+      sections, [](const Dense_section<GeomTraits>& s) -> const Cross_section<GeomTraits>& { return s.section; });
+  using Plain_sections = std::decay_t<decltype(plain)>;
   if constexpr (Measures_within_a_bound<Measure, Plain_sections>::value)
     if (bound < std::numeric_limits<double>::infinity()) return measure(plain, normalization_length, bound);
   return measure(plain, normalization_length);

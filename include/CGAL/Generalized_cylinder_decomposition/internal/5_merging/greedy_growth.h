@@ -58,6 +58,7 @@ std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measur
            (local[a].cylindricity() == local[b].cylindricity() && a < b);
   };
   std::stable_sort(order.begin(), order.end(), cheaper);
+  Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps(slicer, spacing);
   std::vector<bool> used(local.size(), false);
   std::vector<Cylinder> grown;
   // the cover only grows, so the unused local cylinders it overlaps or touches are kept
@@ -93,7 +94,7 @@ std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measur
       frontier.erase(next);
       if (used[c]) continue;
       const double parts = current.cylindricity() + local[c].cylindricity();
-      Cylinder merged = merged_cylinder(slicer, measure, current, local[c], spacing, normalization_length, parts);
+      Cylinder merged = merged_cylinder(gaps, measure, current, local[c], normalization_length, parts);
       ++measured;
       if (progress != nullptr) progress->poll(double(seeds_done) / double(order.size() + 1));
       if (merged.cylindricity() < parts) {

@@ -12,11 +12,12 @@
 // Pairs worth trying are cylinders whose covers overlap or touch; the pair with the
 // largest gain is merged first (lazily, see Lazy_merging). A merged cylinder takes the
 // sections of both (see merged_sections.h), so a merge cuts new profiles only in the gap
-// between them.
+// between them, and a gap met again is not cut again (see Gap_section_cache.h).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Progress.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Gap_section_cache.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Measured_cylinder.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/merged_sections.h>
 
@@ -34,15 +35,15 @@ namespace Generalized_cylinder_decomposition {
 namespace internal {
 
 // A + B: the sections of both in order along the axis, measured, and the faces of both
-// and of the profiles cut in the gaps. A merge that costs at least `bound` is not made:
-// it may be left not valid, without its faces, as soon as the measure knows it.
-template <class Slicer, class Measure, class Cylinder>
-Cylinder merged_cylinder(const Slicer& slicer, const Measure& measure, const Cylinder& a, const Cylinder& b,
-                         double spacing, double normalization_length,
-                         double bound = std::numeric_limits<double>::infinity())
+// and of the profiles cut in the gaps, which `gaps` gives (see merged_sections). A merge
+// that costs at least `bound` is not made: it may be left not valid, without its faces,
+// as soon as the measure knows it.
+template <class Gaps, class Measure, class Cylinder>
+Cylinder merged_cylinder(Gaps& gaps, const Measure& measure, const Cylinder& a, const Cylinder& b,
+                         double normalization_length, double bound = std::numeric_limits<double>::infinity())
 {
   Cylinder merged;
-  merged.sections = merged_sections(slicer, a.sections, b.sections, spacing);
+  merged.sections = merged_sections(a.sections, b.sections, gaps);
   merged.evaluation = measure_sections(measure, merged.sections, normalization_length, bound);
   if (!merged.evaluation.is_valid) return merged;
   merged.faces = sorted_union(a.faces, b.faces);
@@ -63,8 +64,13 @@ overlapping_or_touching_pairs(const std::vector<Cylinder>& cylinders,
 {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::vector<std::uint32_t> stamp(cylinders.size(), std::uint32_t(-1));
+  // a face is looked at once per cylinder: the faces of a cover are mostly each other's
+  // neighbours, and covers overlap widely
+  std::vector<std::uint32_t> face_stamp(covering.size(), std::uint32_t(-1));
   for (std::uint32_t c = 0; c < cylinders.size(); ++c) {
     const auto visit = [&](std::size_t f) {
+      if (face_stamp[f] == c) return;
+      face_stamp[f] = c;
       for (std::uint32_t d : covering[f])
         if (d > c && stamp[d] != c) {
           stamp[d] = c;
@@ -98,7 +104,7 @@ public:
   Lazy_merging(const Slicer& slicer, const Measure& measure, std::vector<Cylinder> cylinders,
                const std::vector<std::vector<std::size_t>>& face_neighbours, double spacing,
                double normalization_length, Progress* progress = nullptr)
-    : slicer_(slicer), measure_(measure), cylinders_(std::move(cylinders)), spacing_(spacing),
+    : gaps_(slicer, spacing), measure_(measure), cylinders_(std::move(cylinders)), spacing_(spacing),
       normalization_length_(normalization_length), alive_(cylinders_.size(), true), adjacent_(cylinders_.size()),
       queue_(before)
   {
@@ -154,8 +160,8 @@ private:
   {
     // the merge gains if it costs less than its parts together, so it is measured up to that
     const double parts = cylinders_[trial.a].cylindricity() + cylinders_[trial.b].cylindricity();
-    Cylinder merged = merged_cylinder(slicer_, measure_, cylinders_[trial.a], cylinders_[trial.b], spacing_,
-                                      normalization_length_, parts);
+    Cylinder merged =
+        merged_cylinder(gaps_, measure_, cylinders_[trial.a], cylinders_[trial.b], normalization_length_, parts);
     // a merge stopped at the bound has a gain of minus infinity instead of the loss it
     // has: a lost pair's gain only matters by its sign (see inherit)
     const double gain = parts - merged.cylindricity();
@@ -189,7 +195,7 @@ private:
     queue_.push(Trial{guess, n, id});
   }
 
-  const Slicer& slicer_;
+  Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps_;
   const Measure& measure_;
   std::vector<Cylinder> cylinders_;
   double spacing_;

@@ -144,29 +144,50 @@ bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent,
   return true;
 }
 
+// The ends of the gap between two sections: their axis points, and their axis
+// directions turned along the way from `a` to `b`.
+struct Gap_ends
+{
+  Vec3 p0, t0, p1, t1;
+  double length;
+};
+
+template <class GeomTraits>
+Gap_ends gap_ends(const Dense_section<GeomTraits>& a, const Dense_section<GeomTraits>& b)
+{
+  Gap_ends ends{section_point(a), section_direction(a), section_point(b), section_direction(b), 0.};
+  const Vec3 chord = sub(ends.p1, ends.p0);
+  ends.length = norm(chord);
+  if (dot(ends.t0, chord) < 0.) ends.t0 = scale(ends.t0, -1.);
+  if (dot(ends.t1, chord) < 0.) ends.t1 = scale(ends.t1, -1.);
+  return ends;
+}
+
+// Sections cut along the Hermite curve between the ends, `spacing` apart.
+template <class Slicer, class GeomTraits>
+std::vector<Dense_section<GeomTraits>> sections_in_gap(const Slicer& slicer, const Gap_ends& ends, double spacing)
+{
+  std::vector<Dense_section<GeomTraits>> cut;
+  const std::size_t count = std::min<std::size_t>(std::size_t(ends.length / spacing), 64);
+  for (std::size_t k = 1; k < count; ++k) {
+    const double s = double(k) / double(count);
+    Dense_section<GeomTraits> section;
+    if (cut_dense_section<Slicer, GeomTraits>(slicer, hermite_point(ends.p0, ends.t0, ends.p1, ends.t1, s),
+                                              hermite_tangent(ends.p0, ends.t0, ends.p1, ends.t1, s), section))
+      cut.push_back(std::move(section));
+  }
+  return cut;
+}
+
 // Sections cut along the Hermite curve between `a` and `b` where they are farther apart
 // than `spacing`, the tangents oriented along the way from `a` to `b`.
 template <class Slicer, class GeomTraits>
 std::vector<Dense_section<GeomTraits>> gap_sections(const Slicer& slicer, const Dense_section<GeomTraits>& a,
                                                     const Dense_section<GeomTraits>& b, double spacing)
 {
-  const Vec3 p0 = section_point(a), p1 = section_point(b);
-  const Vec3 chord = sub(p1, p0);
-  const double gap = norm(chord);
-  std::vector<Dense_section<GeomTraits>> cut;
-  if (!(gap > 1.5 * spacing)) return cut;
-  Vec3 t0 = section_direction(a), t1 = section_direction(b);
-  if (dot(t0, chord) < 0.) t0 = scale(t0, -1.);
-  if (dot(t1, chord) < 0.) t1 = scale(t1, -1.);
-  const std::size_t count = std::min<std::size_t>(std::size_t(gap / spacing), 64);
-  for (std::size_t k = 1; k < count; ++k) {
-    const double s = double(k) / double(count);
-    Dense_section<GeomTraits> section;
-    if (cut_dense_section<Slicer, GeomTraits>(slicer, hermite_point(p0, t0, p1, t1, s),
-                                              hermite_tangent(p0, t0, p1, t1, s), section))
-      cut.push_back(std::move(section));
-  }
-  return cut;
+  const Gap_ends ends = gap_ends(a, b);
+  if (!(ends.length > 1.5 * spacing)) return {};
+  return sections_in_gap<Slicer, GeomTraits>(slicer, ends, spacing);
 }
 
 // The sections of `a` and `b` in one order along the axis: the longer one is the base,
@@ -174,11 +195,12 @@ std::vector<Dense_section<GeomTraits>> gap_sections(const Slicer& slicer, const 
 // placed_parameters), and gaps are filled along Hermite curves. Incompatible cylinders
 // interleave sections of unlike shapes and directions, which the measure then prices;
 // no rule decides for it.
-template <class Slicer, class GeomTraits>
-std::vector<Dense_section<GeomTraits>> merged_sections(const Slicer& slicer,
-                                                       const std::vector<Dense_section<GeomTraits>>& a,
-                                                       const std::vector<Dense_section<GeomTraits>>& b,
-                                                       double spacing)
+//
+// `gaps(s, t)` gives the sections between consecutive sections s and t, as
+// gap_sections() cuts them (see Gap_section_cache).
+template <class GeomTraits, class Gaps>
+std::vector<Dense_section<GeomTraits>> merged_sections(const std::vector<Dense_section<GeomTraits>>& a,
+                                                       const std::vector<Dense_section<GeomTraits>>& b, Gaps&& gaps)
 {
   const auto& base = a.size() >= b.size() ? a : b;
   const auto& other = a.size() >= b.size() ? b : a;
@@ -192,7 +214,7 @@ std::vector<Dense_section<GeomTraits>> merged_sections(const Slicer& slicer,
   std::vector<Dense_section<GeomTraits>> merged;
   for (std::size_t i = 0; i < placed.size(); ++i) {
     if (i > 0)
-      for (auto& g : gap_sections(slicer, *placed[i - 1].section, *placed[i].section, spacing))
+      for (auto& g : gaps(*placed[i - 1].section, *placed[i].section))
         merged.push_back(std::move(g));
     merged.push_back(*placed[i].section);
   }
