@@ -159,6 +159,41 @@ TEST(Cylindricity_measure, BestCyclicOffsetAlignsShiftedSamples)
   EXPECT_NEAR(GCD::internal::hausdorff_distance(a, halfway), 0., 1e-15);
 }
 
+// The test of samples of the same index, which lets the profile variation skip a
+// Hausdorff distance, must never pass where the distance is above its bound: star-shaped
+// curves against rotated, scaled and shifted copies, open and closed, and bounds from
+// far below to far above the distance.
+TEST(Cylindricity_measure, SamplewiseTestBoundsTheHausdorffDistance)
+{
+  namespace GI = GCD::internal;
+  const auto curve = [](double scale, double turn, double shift, bool closed) {
+    GI::Rectified_curve c{{}, closed};
+    for (int k = 0; k < 64; ++k) {
+      const double angle = 2 * pi * k / 64 + turn;
+      const double r = scale * (0.1 + 0.04 * std::cos(5 * angle));
+      c.samples.push_back({r * std::cos(angle) + shift, r * std::sin(angle)});
+    }
+    return c;
+  };
+  std::size_t passed = 0, failed = 0;
+  for (const bool closed : {true, false})
+    for (int i = 0; i < 40; ++i) {
+      const GI::Rectified_curve a = curve(1., 0., 0., closed);
+      const GI::Rectified_curve b = curve(1. + 0.01 * i, 0.004 * i, 0.001 * (i % 7), closed);
+      const double distance = GI::hausdorff_distance(a, b);
+      for (const double factor : {0.5, 0.99, 1., 1.01, 2., 10.}) {
+        const bool within = GI::samplewise_within(a, b, factor * distance);
+        if (within) {
+          EXPECT_LE(distance, factor * distance) << "curve " << i << " factor " << factor;
+        }
+        (within ? passed : failed) += 1;
+      }
+    }
+  EXPECT_GT(passed, 40u);  // the test is used, not only refused
+  EXPECT_GT(failed, 40u);
+  EXPECT_FALSE(GI::samplewise_within(curve(1., 0., 0., true), GI::Rectified_curve{{{0., 0.}}, true}, 1.));
+}
+
 Mesh moved(const Mesh& mesh, const Synthetic_shapes::Transformation& motion)
 {
   Mesh copy = mesh;

@@ -173,6 +173,21 @@ inline double hausdorff_distance(const Rectified_curve& a, const Rectified_curve
   return directed_hausdorff(b, a, directed_hausdorff(a, b, at_least));
 }
 
+// Whether each sample of `a` is within `bound` of the sample of `b` of the same index,
+// with a relative margin of 1e-9 for the rounding of the distances computed otherwise.
+// Each sample of one curve lies on the other's polyline, so the curves are then within
+// `bound` in Hausdorff distance: a test of 64 point distances instead of two searches.
+inline bool samplewise_within(const Rectified_curve& a, const Rectified_curve& b, double bound)
+{
+  if (a.samples.size() != b.samples.size()) return false;
+  const double limit = bound * bound * (1. - 1e-9);
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const Vec2 d = sub(a.samples[k], b.samples[k]);
+    if (dot(d, d) > limit) return false;
+  }
+  return true;
+}
+
 // The cyclic offset m minimizing the sum of squared distances from a[k] to b[k + m].
 inline std::size_t best_cyclic_offset(const Rectified_curve& a, const Rectified_curve& b)
 {
@@ -283,9 +298,11 @@ Profile_variation profile_variation(const std::vector<Section_points>& sections,
     for (std::size_t i = first + 1; i < last; ++i) {
       const double lambda = span > 0. ? (arc_length[i] - arc_length[first]) / span
                                       : double(i - first) / double(last - first);
-      // only a section farther than the worst so far matters: the others stop early
-      const double error =
-          hausdorff_distance(curves[i], interpolate(curves[first], curves[last], offset, lambda), worst.second);
+      const Rectified_curve between = interpolate(curves[first], curves[last], offset, lambda);
+      // only a section farther than the worst so far matters: the others are skipped
+      // when their samples say so, and otherwise stop early
+      if (samplewise_within(curves[i], between, worst.second)) continue;
+      const double error = hausdorff_distance(curves[i], between, worst.second);
       if (error > worst.second) worst = {i, error};
     }
     return worst;
