@@ -5,12 +5,16 @@
 //     the curve skeleton of the decomposition beside CGAL's mean curvature flow skeleton:
 //     times, vertices, connected components (and the mesh's), branches, and how centred
 //     each is (below);
-//   applications_suite approximation MESH PROFILES
+//   applications_suite approximation MESH PROFILES [OUTPUT_PREFIX]
 //     the skeleton+profile approximation at the paper's two budgets (I: PROFILES profile
 //     curves and 10 control points each; II: half the curves and a fifth of the points)
 //     beside CGAL's Variational_shape_approximation at the same cost: a control point is
-//     two scalars, an anchor three, so the peer gets at most 2 #C / 3 anchors. Errors H, M12
-//     and M21 in percent of the diagonal.
+//     two scalars, an anchor three, so the peer gets at most 2 #C / 3 anchors; and beside
+//     the paper's Figure 24 peer: the same approximation with the same budget along the
+//     branches of CGAL's mean curvature flow skeleton, each branch a part of the
+//     skeleton-driven segmentation (Skeleton_driven_parts.h). Errors H, M12 and M21 in
+//     percent of the diagonal. With OUTPUT_PREFIX, the six approximations are written to
+//     OUTPUT_PREFIX{ours,vsa,mcf_axes}_{I,II}.off, to be looked at.
 //
 // How centred a skeleton is: for each skeleton vertex, its distance to the surface over
 // the mean distance from it to the mesh vertices it stands for (1 in the middle of a
@@ -18,6 +22,7 @@
 
 #include "Default_decomposition.h"
 #include "Default_mesh_reading.h"
+#include "Skeleton_driven_parts.h"
 #include <CGAL/Generalized_cylinder_decomposition/Curve_skeleton.h>
 #include <CGAL/Generalized_cylinder_decomposition/IO/read_and_repair_mesh.h>
 #include <CGAL/Generalized_cylinder_decomposition/approximate_shape.h>
@@ -36,6 +41,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_approximation/approximate_triangle_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <boost/graph/connected_components.hpp>
 
@@ -189,23 +195,44 @@ void print_errors(const GCD::Approximation_errors& e) {
   std::printf(",%.3f,%.3f,%.3f", e.hausdorff, e.mean_original_to_approximation, e.mean_approximation_to_original);
 }
 
-int run_approximation(Mesh& mesh, const std::string& name, std::size_t profiles)
+// The approximation of `cylinders` with p profile curves and c control points: its
+// counts and seconds, then its errors; written to `output` unless it is empty.
+void print_approximation(const Mesh& mesh, const std::vector<Cylinder>& cylinders, std::size_t p, std::size_t c,
+                         GCD::Approximation_counts& counts, const std::string& output)
+{
+  Mesh approximation;
+  const auto start = std::chrono::steady_clock::now();
+  counts = CGAL::approximate_shape(mesh, cylinders, approximation,
+                                   CGAL::parameters::number_of_profiles(p).number_of_control_points(c));
+  std::printf(",%zu,%zu,%zu,%zu,%.3f", counts.cylinders, counts.profiles, counts.control_points,
+              counts.parts_left_out, seconds_since(start));
+  print_errors(CGAL::measure_approximation_errors(mesh, approximation));
+  if (!output.empty()) CGAL::IO::write_polygon_mesh(output, approximation);
+}
+
+int run_approximation(Mesh& mesh, const std::string& name, std::size_t profiles, const std::string& prefix)
 {
   Decomposed d = decompose(mesh);
+  Skeleton skeleton;
+  auto start = std::chrono::steady_clock::now();
+  CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
+  const std::vector<Cylinder> skeleton_parts = gcd_benchmark::skeleton_driven_parts<Mesh, Kernel>(mesh, skeleton);
+  const double skeleton_seconds = seconds_since(start);
   for (const auto& [label, p, c] : {std::make_tuple("I", profiles, 10 * profiles),
                                      std::make_tuple("II", profiles / 2, 2 * profiles)}) {
-    Mesh approximation;
-    auto start = std::chrono::steady_clock::now();
-    const GCD::Approximation_counts counts = CGAL::approximate_shape(
-        mesh, d.cylinders, approximation, CGAL::parameters::number_of_profiles(p).number_of_control_points(c));
-    const double seconds = seconds_since(start);
-    std::printf("%s,%s,%zu,%zu,%zu,%zu,%.3f", name.c_str(), label, counts.cylinders, counts.profiles,
-                counts.control_points, counts.parts_left_out, seconds);
-    print_errors(CGAL::measure_approximation_errors(mesh, approximation));
+    GCD::Approximation_counts counts, skeleton_counts;
+    const auto output = [&](const char* method) {
+      return prefix.empty() ? std::string() : prefix + method + "_" + label + ".off";
+    };
+    std::printf("%s,%s", name.c_str(), label);
+    print_approximation(mesh, d.cylinders, p, c, counts, output("ours"));
     start = std::chrono::steady_clock::now();
     const Peer_approximation peer = variational_approximation(mesh, 2 * counts.control_points / 3);
     std::printf(",%zu,%zu,%zu,%.3f", peer.proxies, peer.anchors, peer.triangles, seconds_since(start));
     print_errors(CGAL::measure_approximation_errors(mesh, peer.mesh));
+    if (!prefix.empty()) CGAL::IO::write_polygon_mesh(output("vsa"), peer.mesh);
+    std::printf(",%.3f", skeleton_seconds);
+    print_approximation(mesh, skeleton_parts, p, c, skeleton_counts, output("mcf_axes"));
     std::printf("\n");
   }
   return 0;
@@ -217,7 +244,8 @@ int main(int argc, char** argv)
 {
   const std::string mode = argc > 1 ? argv[1] : "";
   if (argc < 3 || (mode != "skeleton" && mode != "approximation") || (mode == "approximation" && argc < 4)) {
-    std::cerr << "usage: applications_suite skeleton MESH | applications_suite approximation MESH PROFILES\n";
+    std::cerr << "usage: applications_suite skeleton MESH | applications_suite approximation MESH PROFILES "
+                 "[OUTPUT_PREFIX]\n";
     return 2;
   }
   Mesh mesh;
@@ -229,7 +257,8 @@ int main(int argc, char** argv)
   std::string name = argv[2];
   name = name.substr(name.find_last_of('/') + 1);
   try {
-    return mode == "skeleton" ? run_skeleton(mesh, name) : run_approximation(mesh, name, std::stoul(argv[3]));
+    if (mode == "skeleton") return run_skeleton(mesh, name);
+    return run_approximation(mesh, name, std::stoul(argv[3]), argc > 4 ? argv[4] : "");
   } catch (const std::exception& error) {
     std::cerr << argv[2] << ": " << error.what() << "\n";
     return 3;

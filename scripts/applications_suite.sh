@@ -4,7 +4,9 @@
 #      skeleton (each model in a fresh process): OUT/skeleton.csv;
 #   2. our Table 2: the skeleton+profile approximation of one model of each of the
 #      paper's kinds, at the paper's two budgets, beside CGAL's variational shape
-#      approximation at the same cost: OUT/approximation.csv;
+#      approximation at the same cost and beside the paper's Figure 24 peer (the same
+#      approximation and budget along the branches of CGAL's mean curvature flow
+#      skeleton): OUT/approximation.csv;
 # then OUT/README.md, the summary (benchmark/report/applications_report.py).
 #
 #   scripts/applications_suite.sh [PSB_ROOT] [OUT] [skeleton|approximation|both]
@@ -35,7 +37,7 @@ if [ "$what" != skeleton ]; then
   # curves of the paper's nearest model: human (Dancer 54), four-legged animal (Wolf 55),
   # chair (Chair 35), table (Figure 24's table, 40), fish (Fish 12), vase (Vase 120),
   # bird (Flamingo 40)
-  echo "model,approximation,cylinders,profiles,control_points,parts_left_out,seconds,H,M12,M21,vsa_proxies,vsa_anchors,vsa_triangles,vsa_seconds,vsa_H,vsa_M12,vsa_M21" \
+  echo "model,approximation,cylinders,profiles,control_points,parts_left_out,seconds,H,M12,M21,vsa_proxies,vsa_anchors,vsa_triangles,vsa_seconds,vsa_H,vsa_M12,vsa_M21,mcf_axes_skeleton_seconds,mcf_axes_cylinders,mcf_axes_profiles,mcf_axes_control_points,mcf_axes_parts_left_out,mcf_axes_seconds,mcf_axes_H,mcf_axes_M12,mcf_axes_M21" \
     > "$out/approximation.csv"
   for model_and_profiles in 1:54 381:55 101:35 141:40 221:12 361:120 241:40; do
     "$suite" approximation "$root/off/${model_and_profiles%%:*}.off" "${model_and_profiles##*:}" >> "$out/approximation.csv"

@@ -73,15 +73,20 @@ def skeleton_section(rows):
 
 def approximation_section(rows):
     lines = [
-        "## Our Table 2: skeleton+profile approximation beside variational shape approximation",
+        "## Our Table 2: skeleton+profile approximation beside variational shape approximation and MCF axes",
         "",
         "Errors in percent of the bounding-box diagonal. Approximation I: #P as the paper's nearest",
         "model, #C = 10 #P; II: half the profiles, a fifth of the control points. VSA: CGAL's",
         "`Variational_shape_approximation` with at most 2 #C / 3 anchors (an anchor is three",
-        "scalars, a control point two), the most proxies that stay within that.",
+        "scalars, a control point two), the most proxies that stay within that. MCF axes: the",
+        "paper's Figure 24 peer, the same approximation with the same budget along the branches",
+        "of CGAL's mean curvature flow skeleton, each branch a part of the skeleton-driven",
+        "segmentation (a face goes to the branch its vertices contracted to); its #G, #P and #C",
+        "are as built (at least two profiles per part, so #P may pass the budget).",
         "",
-        "| model | kind | | #G | #P | #C | H | M12 | M21 | VSA anchors | VSA H | VSA M12 | VSA M21 | paper (#G/#P/#C: H, M12, M21) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| model | kind | | #G | #P | #C | H | M12 | M21 | VSA anchors | VSA H | VSA M12 | VSA M21 "
+        "| MCF axes #G/#P/#C | MCF axes H | MCF axes M12 | MCF axes M21 | paper (#G/#P/#C: H, M12, M21) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for r in rows:
         kind, paper_model, first, second = PAPER.get(r["model"], ("", "", None, None))
@@ -92,6 +97,8 @@ def approximation_section(rows):
         lines.append(
             f"| {r['model']} | {kind} | {r['approximation']} | {r['cylinders']} | {r['profiles']} | {r['control_points']} "
             f"| {r['H']} | {r['M12']} | {r['M21']} | {r['vsa_anchors']} | {r['vsa_H']} | {r['vsa_M12']} | {r['vsa_M21']} "
+            f"| {r.get('mcf_axes_cylinders', '')}/{r.get('mcf_axes_profiles', '')}/{r.get('mcf_axes_control_points', '')} "
+            f"| {r.get('mcf_axes_H', '')} | {r.get('mcf_axes_M12', '')} | {r.get('mcf_axes_M21', '')} "
             f"| {paper_text} |"
         )
     lines.append("")

@@ -687,12 +687,13 @@ void Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   const std::vector<Cylinder> local = measured_local_cylinders(&progress_);
   std::vector<Cylinder> grown;
   std::size_t merges_measured[2] = {0, 0};
+  internal::Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps(slicer_, spacing_);
   internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
     if (order == 0)
-      non_local_ = internal::merge_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+      non_local_ = internal::merge_cylinders(gaps, measure_, local, neighbours_, spacing_, normalization_length_,
                                              merges_measured[0], &progress_);
     else
-      grown = internal::grow_cylinders(slicer_, measure_, local, neighbours_, spacing_, normalization_length_,
+      grown = internal::grow_cylinders(gaps, measure_, local, neighbours_, spacing_, normalization_length_,
                                        merges_measured[1], &progress_);
   });
   statistics_.merges_tried = merges_measured[0] + merges_measured[1];

@@ -13,8 +13,11 @@
 // with that neighbour again); cutting a section is most of what a trial costs.
 //
 // The sections of a gap depend only on its two ends (points and oriented tangents) and
-// the spacing, so a gap found here is exactly what would be cut again. The cache belongs
-// to one merge order, which runs on one thread, so its use is deterministic.
+// the spacing, so a gap found here is exactly what would be cut again. The two merge
+// orders start from the same local cylinders and meet many of the same gaps, so they
+// share one cache, and may use it from two threads at once: a gap is looked up and kept
+// under a lock and cut outside it. A gap both cut at once is kept once; both cuts are the
+// same sections, so what is kept, and when, changes no result.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/merged_sections.h>
 
@@ -22,6 +25,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <unordered_map>
 #include <vector>
 
@@ -35,9 +39,9 @@ class Gap_section_cache
 public:
   using Sections = std::vector<Dense_section<GeomTraits>>;
 
-  // Keeps at most `maximum_points` profile points in all, so that its memory stays a
-  // small share of what the sections of the cylinders take; past that, gaps are cut and
-  // not kept.
+  // Keeps at most `maximum_points` profile points in all, for both orders, so that its
+  // memory stays a small share of what the sections of the cylinders take; past that,
+  // gaps are cut and not kept.
   Gap_section_cache(const Slicer& slicer, double spacing, std::size_t maximum_points = std::size_t(1) << 22)
     : slicer_(slicer), spacing_(spacing), maximum_points_(maximum_points)
   {
@@ -49,20 +53,21 @@ public:
     const Gap_ends ends = gap_ends(a, b);
     if (!(ends.length > 1.5 * spacing_)) return Sections();
     const Key key = key_of(ends);
-    const auto found = cut_.find(key);
-    if (found != cut_.end()) return found->second;
+    if (const Sections* kept = find(key)) return *kept;  // kept sections are never changed nor erased
     Sections cut = sections_in_gap<Slicer, GeomTraits>(slicer_, ends, spacing_);
     std::size_t points = 0;
     for (const auto& s : cut) points += s.section.points.size();
-    if (points_kept_ + points <= maximum_points_) {
-      points_kept_ += points;
-      cut_.emplace(key, cut);
-    }
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (points_kept_ + points <= maximum_points_ && cut_.emplace(key, cut).second) points_kept_ += points;
     return cut;
   }
 
   // how many gaps are kept
-  std::size_t size() const { return cut_.size(); }
+  std::size_t size() const
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return cut_.size();
+  }
 
 private:
   using Key = std::array<double, 12>;
@@ -81,6 +86,15 @@ private:
     }
   };
 
+  // the kept sections of the gap `key`, if any; a reference into the map stays valid
+  // while other gaps are added
+  const Sections* find(const Key& key) const
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto found = cut_.find(key);
+    return found == cut_.end() ? nullptr : &found->second;
+  }
+
   static Key key_of(const Gap_ends& ends)
   {
     return {ends.p0[0], ends.p0[1], ends.p0[2], ends.t0[0], ends.t0[1], ends.t0[2],
@@ -92,6 +106,7 @@ private:
   std::size_t maximum_points_;
   std::size_t points_kept_ = 0;
   std::unordered_map<Key, Sections, Key_hash> cut_;
+  mutable std::mutex mutex_;
 };
 
 }  // namespace internal

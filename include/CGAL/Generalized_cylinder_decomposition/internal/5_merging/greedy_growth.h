@@ -43,9 +43,11 @@ struct Greedy_decomposition
 };
 
 // The grown cylinders, in the order of their seeds; counts the merges measured, and polls
-// `progress` (if any) after each.
+// `progress` (if any) after each. The gaps' sections are cut by, and kept in, `gaps`,
+// which may be shared with the other merge order.
 template <class Slicer, class Measure, class Cylinder>
-std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<Cylinder>& local,
+std::vector<Cylinder> grow_cylinders(Gap_section_cache<Slicer, typename Measure::Geom_traits>& gaps,
+                                     const Measure& measure, const std::vector<Cylinder>& local,
                                      const std::vector<std::vector<std::size_t>>& neighbours, double spacing,
                                      double normalization_length, std::size_t& measured,
                                      Progress* progress = nullptr)
@@ -58,7 +60,6 @@ std::vector<Cylinder> grow_cylinders(const Slicer& slicer, const Measure& measur
            (local[a].cylindricity() == local[b].cylindricity() && a < b);
   };
   std::stable_sort(order.begin(), order.end(), cheaper);
-  Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps(slicer, spacing);
   std::vector<bool> used(local.size(), false);
   std::vector<Cylinder> grown;
   // the cover only grows, so the unused local cylinders it overlaps or touches are kept
@@ -148,7 +149,8 @@ Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure
                                     double unmeasured_cost)
 {
   std::size_t measured = 0;
-  return greedy_decomposition(grow_cylinders(slicer, measure, local, neighbours, spacing, normalization_length, measured),
+  Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps(slicer, spacing);
+  return greedy_decomposition(grow_cylinders(gaps, measure, local, neighbours, spacing, normalization_length, measured),
                               area, unmeasured_cost);
 }
 

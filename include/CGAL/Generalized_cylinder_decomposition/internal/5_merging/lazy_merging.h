@@ -101,10 +101,12 @@ template <class Slicer, class Measure, class Cylinder>
 class Lazy_merging
 {
 public:
-  Lazy_merging(const Slicer& slicer, const Measure& measure, std::vector<Cylinder> cylinders,
+  using Gaps = Gap_section_cache<Slicer, typename Measure::Geom_traits>;
+
+  Lazy_merging(Gaps& gaps, const Measure& measure, std::vector<Cylinder> cylinders,
                const std::vector<std::vector<std::size_t>>& face_neighbours, double spacing,
                double normalization_length, Progress* progress = nullptr)
-    : gaps_(slicer, spacing), measure_(measure), cylinders_(std::move(cylinders)), spacing_(spacing),
+    : gaps_(gaps), measure_(measure), cylinders_(std::move(cylinders)), spacing_(spacing),
       normalization_length_(normalization_length), alive_(cylinders_.size(), true), adjacent_(cylinders_.size()),
       queue_(before)
   {
@@ -195,7 +197,7 @@ private:
     queue_.push(Trial{guess, n, id});
   }
 
-  Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps_;
+  Gaps& gaps_;
   const Measure& measure_;
   std::vector<Cylinder> cylinders_;
   double spacing_;
@@ -206,13 +208,16 @@ private:
   std::priority_queue<Trial, std::vector<Trial>, bool (*)(const Trial&, const Trial&)> queue_;
 };
 
+// The gaps' sections are cut by, and kept in, `gaps`, which may be shared with the
+// other merge order.
 template <class Slicer, class Measure, class Cylinder>
-std::vector<Cylinder> merge_cylinders(const Slicer& slicer, const Measure& measure, std::vector<Cylinder> cylinders,
+std::vector<Cylinder> merge_cylinders(Gap_section_cache<Slicer, typename Measure::Geom_traits>& gaps,
+                                      const Measure& measure, std::vector<Cylinder> cylinders,
                                       const std::vector<std::vector<std::size_t>>& face_neighbours, double spacing,
                                       double normalization_length, std::size_t& measured,
                                       Progress* progress = nullptr)
 {
-  return Lazy_merging<Slicer, Measure, Cylinder>(slicer, measure, std::move(cylinders), face_neighbours, spacing,
+  return Lazy_merging<Slicer, Measure, Cylinder>(gaps, measure, std::move(cylinders), face_neighbours, spacing,
                                                  normalization_length, progress)
       .run(measured, progress);
 }
