@@ -195,19 +195,20 @@ void print_errors(const GCD::Approximation_errors& e) {
   std::printf(",%.3f,%.3f,%.3f", e.hausdorff, e.mean_original_to_approximation, e.mean_approximation_to_original);
 }
 
-// The approximation of `cylinders` with p profile curves and c control points: its
-// counts and seconds, then its errors; written to `output` unless it is empty.
-void print_approximation(const Mesh& mesh, const std::vector<Cylinder>& cylinders, std::size_t p, std::size_t c,
-                         GCD::Approximation_counts& counts, const std::string& output)
+// The approximation of `cylinders` with p profile curves and c control points: prints its
+// counts and seconds, then its errors; writes it to `output` unless that is empty.
+GCD::Approximation_counts print_approximation(const Mesh& mesh, const std::vector<Cylinder>& cylinders, std::size_t p,
+                                              std::size_t c, const std::string& output)
 {
   Mesh approximation;
   const auto start = std::chrono::steady_clock::now();
-  counts = CGAL::approximate_shape(mesh, cylinders, approximation,
-                                   CGAL::parameters::number_of_profiles(p).number_of_control_points(c));
+  const GCD::Approximation_counts counts = CGAL::approximate_shape(
+      mesh, cylinders, approximation, CGAL::parameters::number_of_profiles(p).number_of_control_points(c));
   std::printf(",%zu,%zu,%zu,%zu,%.3f", counts.cylinders, counts.profiles, counts.control_points,
               counts.parts_left_out, seconds_since(start));
   print_errors(CGAL::measure_approximation_errors(mesh, approximation));
   if (!output.empty()) CGAL::IO::write_polygon_mesh(output, approximation);
+  return counts;
 }
 
 int run_approximation(Mesh& mesh, const std::string& name, std::size_t profiles, const std::string& prefix)
@@ -220,19 +221,18 @@ int run_approximation(Mesh& mesh, const std::string& name, std::size_t profiles,
   const double skeleton_seconds = seconds_since(start);
   for (const auto& [label, p, c] : {std::make_tuple("I", profiles, 10 * profiles),
                                      std::make_tuple("II", profiles / 2, 2 * profiles)}) {
-    GCD::Approximation_counts counts, skeleton_counts;
     const auto output = [&](const char* method) {
       return prefix.empty() ? std::string() : prefix + method + "_" + label + ".off";
     };
     std::printf("%s,%s", name.c_str(), label);
-    print_approximation(mesh, d.cylinders, p, c, counts, output("ours"));
+    const GCD::Approximation_counts counts = print_approximation(mesh, d.cylinders, p, c, output("ours"));
     start = std::chrono::steady_clock::now();
     const Peer_approximation peer = variational_approximation(mesh, 2 * counts.control_points / 3);
     std::printf(",%zu,%zu,%zu,%.3f", peer.proxies, peer.anchors, peer.triangles, seconds_since(start));
     print_errors(CGAL::measure_approximation_errors(mesh, peer.mesh));
     if (!prefix.empty()) CGAL::IO::write_polygon_mesh(output("vsa"), peer.mesh);
     std::printf(",%.3f", skeleton_seconds);
-    print_approximation(mesh, skeleton_parts, p, c, skeleton_counts, output("mcf_axes"));
+    print_approximation(mesh, skeleton_parts, p, c, output("mcf_axes"));
     std::printf("\n");
   }
   return 0;

@@ -14,8 +14,9 @@
 //
 // The sections of a gap depend only on its two ends (points and oriented tangents) and
 // the spacing, so a gap found here is exactly what would be cut again. The two merge
-// orders start from the same local cylinders and meet many of the same gaps, so they
-// share one cache, and may use it from two threads at once: a gap is looked up and kept
+// orders start from the same local cylinders, so they share one cache (they meet few of
+// the same gaps once their first merges differ: 4% fewer instructions on PSB model 141,
+// under 1% on 101), and may use it from two threads at once: a gap is looked up and kept
 // under a lock and cut outside it. A gap both cut at once is kept once; both cuts are the
 // same sections, so what is kept, and when, changes no result.
 
