@@ -149,7 +149,8 @@ public:
   /// a local cylinder (internal)
   using Local_cylinder = internal::Local_cylinder<typename Measure::Evaluation, face_descriptor>;
   /// a cylinder as the stages after the local one handle it: its sections, the faces it
-  /// covers by index, and its evaluation (internal)
+  /// covers by index, and its evaluation, whose `sections` are left empty since the
+  /// cylinder's own are those (internal)
   using Cylinder = internal::Measured_cylinder<Geom_traits, typename Measure::Evaluation>;
   /// the building blocks and the joints (internal)
   using Building_blocks = internal::Building_blocks;
@@ -688,12 +689,13 @@ void Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   std::vector<Cylinder> grown;
   std::size_t merges_measured[2] = {0, 0};
   internal::Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps(slicer_, spacing_);
+  const auto covering = internal::face_incidence(local, neighbours_.size());
   internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
     if (order == 0)
-      non_local_ = internal::merge_cylinders(gaps, measure_, local, neighbours_, spacing_, normalization_length_,
-                                             merges_measured[0], &progress_);
+      non_local_ = internal::merge_cylinders(gaps, measure_, local, covering, neighbours_, spacing_,
+                                             normalization_length_, merges_measured[0], &progress_);
     else
-      grown = internal::grow_cylinders(gaps, measure_, local, neighbours_, spacing_, normalization_length_,
+      grown = internal::grow_cylinders(gaps, measure_, local, covering, neighbours_, spacing_, normalization_length_,
                                        merges_measured[1], &progress_);
   });
   statistics_.merges_tried = merges_measured[0] + merges_measured[1];

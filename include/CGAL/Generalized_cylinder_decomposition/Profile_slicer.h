@@ -246,10 +246,12 @@ public:
       if (std::binary_search(faces_seen.begin(), faces_seen.end(), get(face_index_, hit->second))) continue;
       std::optional<Profile> profile = profile_from(plane, start, hit->second);
       if (!profile) continue;
-      for (face_descriptor f : profile->faces) faces_seen.push_back(get(face_index_, f));
-      std::sort(faces_seen.begin(), faces_seen.end());
       const double distance = internal::norm(internal::sub(internal::to_array(start), c));
       const bool around = profile->closed && internal::winding_number(*profile, frame, c) != 0;
+      if (!around) {  // an enclosing profile ends the search, and no ray looks at its faces
+        for (face_descriptor f : profile->faces) faces_seen.push_back(get(face_index_, f));
+        std::sort(faces_seen.begin(), faces_seen.end());
+      }
       const bool better = (around && !nearest_encloses) ||
                           (around == nearest_encloses && distance < nearest_distance);
       if (better) {

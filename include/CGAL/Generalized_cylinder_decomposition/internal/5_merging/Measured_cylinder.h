@@ -43,7 +43,7 @@ struct Measured_cylinder
 {
   std::vector<Dense_section<GeomTraits>> sections;  // along the axis
   std::vector<std::size_t> faces;                   // covered face indices, sorted
-  Evaluation evaluation;
+  Evaluation evaluation;                            // without its sections (see kept_evaluation)
 
   double cylindricity() const { return evaluation.is_valid ? evaluation.cylindricity : std::numeric_limits<double>::infinity(); }
 };
@@ -92,6 +92,16 @@ typename Measure::Evaluation measure_sections(const Measure& measure,
   return measure(plain, normalization_length);
 }
 
+// What a cylinder keeps of the evaluation of its sections: all of it but the measure's
+// copy of the sections, which the cylinder holds itself (and thins after a merge, when the
+// copy would no longer match). On a fine mesh that copy was most of what merging held.
+template <class Evaluation>
+Evaluation kept_evaluation(Evaluation evaluation)
+{
+  evaluation.sections = {};
+  return evaluation;
+}
+
 // The sections of `sections` whose profiles lie mostly on faces for which `inside` holds.
 template <class GeomTraits, class Inside>
 std::vector<Dense_section<GeomTraits>> sections_on(const std::vector<Dense_section<GeomTraits>>& sections,
@@ -134,7 +144,7 @@ measured_local_cylinder(const Measure& measure, const LocalCylinder& local, Face
     center_on_profile(cylinder.sections.back());
   }
   cylinder.faces = face_indices(local.faces, face_index);
-  cylinder.evaluation = measure_sections(measure, cylinder.sections, normalization_length);
+  cylinder.evaluation = kept_evaluation(measure_sections(measure, cylinder.sections, normalization_length));
   return cylinder;
 }
 

@@ -94,7 +94,7 @@ void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cyl
   if (!(evaluation.is_valid && evaluation.cylindricity < cylinder.cylindricity())) return;
   if (end_to_end(sections) < minimum_span * end_to_end(cylinder.sections)) return;
   cylinder.sections = std::move(sections);
-  cylinder.evaluation = std::move(evaluation);
+  cylinder.evaluation = kept_evaluation(std::move(evaluation));
 }
 
 }  // namespace internal

@@ -44,15 +44,15 @@ struct Greedy_decomposition
 
 // The grown cylinders, in the order of their seeds; counts the merges measured, and polls
 // `progress` (if any) after each. The gaps' sections are cut by, and kept in, `gaps`,
-// which may be shared with the other merge order.
+// which may be shared with the other merge order; `covering` is face_incidence(local).
 template <class Slicer, class Measure, class Cylinder>
 std::vector<Cylinder> grow_cylinders(Gap_section_cache<Slicer, typename Measure::Geom_traits>& gaps,
                                      const Measure& measure, const std::vector<Cylinder>& local,
+                                     const std::vector<std::vector<std::uint32_t>>& covering,
                                      const std::vector<std::vector<std::size_t>>& neighbours, double spacing,
                                      double normalization_length, std::size_t& measured,
                                      Progress* progress = nullptr)
 {
-  const auto covering = face_incidence(local, neighbours.size());
   std::vector<std::size_t> order(local.size());
   std::iota(order.begin(), order.end(), 0);
   const auto cheaper = [&](std::size_t a, std::size_t b) {
@@ -150,7 +150,8 @@ Greedy_decomposition greedy_merging(const Slicer& slicer, const Measure& measure
 {
   std::size_t measured = 0;
   Gap_section_cache<Slicer, typename Measure::Geom_traits> gaps(slicer, spacing);
-  return greedy_decomposition(grow_cylinders(gaps, measure, local, neighbours, spacing, normalization_length, measured),
+  return greedy_decomposition(grow_cylinders(gaps, measure, local, face_incidence(local, neighbours.size()), neighbours,
+                                             spacing, normalization_length, measured),
                               area, unmeasured_cost);
 }
 

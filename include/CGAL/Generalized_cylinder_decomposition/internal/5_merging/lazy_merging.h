@@ -44,11 +44,15 @@ Cylinder merged_cylinder(Gaps& gaps, const Measure& measure, const Cylinder& a, 
 {
   Cylinder merged;
   merged.sections = merged_sections(a.sections, b.sections, gaps);
-  merged.evaluation = measure_sections(measure, merged.sections, normalization_length, bound);
+  merged.evaluation = kept_evaluation(measure_sections(measure, merged.sections, normalization_length, bound));
   if (!merged.evaluation.is_valid) return merged;
   merged.faces = sorted_union(a.faces, b.faces);
+  // the faces that sections cross outside both covers: few, mostly those of the profiles
+  // cut in the gaps, so they are searched for rather than all sorted together
   std::vector<std::size_t> crossed;
-  for (const auto& s : merged.sections) crossed.insert(crossed.end(), s.faces.begin(), s.faces.end());
+  for (const auto& s : merged.sections)
+    for (std::size_t f : s.faces)
+      if (!std::binary_search(merged.faces.begin(), merged.faces.end(), f)) crossed.push_back(f);
   sort_unique(crossed);
   merged.faces = sorted_union(merged.faces, crossed);
   return merged;
@@ -103,15 +107,16 @@ class Lazy_merging
 public:
   using Gaps = Gap_section_cache<Slicer, typename Measure::Geom_traits>;
 
-  Lazy_merging(Gaps& gaps, const Measure& measure, std::vector<Cylinder> cylinders,
+  // `covering` is the face_incidence of `local`; both are read, not copied, since the
+  // other merge order reads them too
+  Lazy_merging(Gaps& gaps, const Measure& measure, const std::vector<Cylinder>& local,
+               const std::vector<std::vector<std::uint32_t>>& covering,
                const std::vector<std::vector<std::size_t>>& face_neighbours, double spacing,
                double normalization_length, Progress* progress = nullptr)
-    : gaps_(gaps), measure_(measure), cylinders_(std::move(cylinders)), spacing_(spacing),
-      normalization_length_(normalization_length), alive_(cylinders_.size(), true), adjacent_(cylinders_.size()),
-      queue_(before)
+    : gaps_(gaps), measure_(measure), local_(local), spacing_(spacing), normalization_length_(normalization_length),
+      alive_(local.size(), true), adjacent_(local.size()), queue_(before)
   {
-    const auto covering = face_incidence(cylinders_, face_neighbours.size());
-    for (const auto& [i, j] : overlapping_or_touching_pairs(cylinders_, covering, face_neighbours, progress)) {
+    for (const auto& [i, j] : overlapping_or_touching_pairs(local_, covering, face_neighbours, progress)) {
       adjacent_[i].push_back(j);
       adjacent_[j].push_back(i);
       known_gain_[key(i, j)] = estimate(i, j);
@@ -135,8 +140,10 @@ public:
       if (progress != nullptr) progress->poll(double(measured_here) / double(measured_here + queue_.size()));
     }
     std::vector<Cylinder> left;
-    for (std::size_t c = 0; c < cylinders_.size(); ++c)
-      if (alive_[c]) left.push_back(std::move(cylinders_[c]));
+    for (std::size_t c = 0; c < local_.size(); ++c)
+      if (alive_[c]) left.push_back(local_[c]);
+    for (std::size_t c = 0; c < merged_.size(); ++c)
+      if (alive_[local_.size() + c]) left.push_back(std::move(merged_[c]));
     return left;
   }
 
@@ -153,26 +160,41 @@ private:
     return i < j ? (std::uint64_t(i) << 32) | j : (std::uint64_t(j) << 32) | i;
   }
 
+  // the cylinder `id`: a local one, or one merged here (after the local ones)
+  const Cylinder& cylinder(std::uint32_t id) const
+  {
+    return id < local_.size() ? local_[id] : merged_[id - local_.size()];
+  }
+
+  // nothing reads a merged-away cylinder again (trials with it are skipped, inherited
+  // gains are in known_gain_): one merged here is dropped, since keeping every one of
+  // them was what made the memory of a long merge grow with the profiles' resolution
+  void release(std::uint32_t id)
+  {
+    alive_[id] = false;
+    if (id >= local_.size()) merged_[id - local_.size()] = Cylinder();
+  }
+
   double estimate(std::uint32_t i, std::uint32_t j) const
   {
-    return std::min(cylinders_[i].cylindricity(), cylinders_[j].cylindricity());
+    return std::min(cylinder(i).cylindricity(), cylinder(j).cylindricity());
   }
 
   void try_merge(const Trial& trial)
   {
     // the merge gains if it costs less than its parts together, so it is measured up to that
-    const double parts = cylinders_[trial.a].cylindricity() + cylinders_[trial.b].cylindricity();
-    Cylinder merged =
-        merged_cylinder(gaps_, measure_, cylinders_[trial.a], cylinders_[trial.b], normalization_length_, parts);
+    const double parts = cylinder(trial.a).cylindricity() + cylinder(trial.b).cylindricity();
+    Cylinder merged = merged_cylinder(gaps_, measure_, cylinder(trial.a), cylinder(trial.b), normalization_length_, parts);
     // a merge stopped at the bound has a gain of minus infinity instead of the loss it
     // has: a lost pair's gain only matters by its sign (see inherit)
     const double gain = parts - merged.cylindricity();
     known_gain_[key(trial.a, trial.b)] = gain;
     if (!(gain > 0.)) return;
-    alive_[trial.a] = alive_[trial.b] = false;
+    release(trial.a);
+    release(trial.b);
     thin_sections(merged.sections, spacing_);
-    const std::uint32_t id = std::uint32_t(cylinders_.size());
-    cylinders_.push_back(std::move(merged));
+    const std::uint32_t id = std::uint32_t(local_.size() + merged_.size());
+    merged_.push_back(std::move(merged));
     alive_.push_back(true);
     std::vector<std::uint32_t> neighbours;
     for (std::uint32_t n : adjacent_[trial.a]) if (alive_[n]) neighbours.push_back(n);
@@ -199,7 +221,8 @@ private:
 
   Gaps& gaps_;
   const Measure& measure_;
-  std::vector<Cylinder> cylinders_;
+  const std::vector<Cylinder>& local_;
+  std::vector<Cylinder> merged_;
   double spacing_;
   double normalization_length_;
   std::vector<bool> alive_;
@@ -209,15 +232,16 @@ private:
 };
 
 // The gaps' sections are cut by, and kept in, `gaps`, which may be shared with the
-// other merge order.
+// other merge order; `covering` is face_incidence(local).
 template <class Slicer, class Measure, class Cylinder>
 std::vector<Cylinder> merge_cylinders(Gap_section_cache<Slicer, typename Measure::Geom_traits>& gaps,
-                                      const Measure& measure, std::vector<Cylinder> cylinders,
+                                      const Measure& measure, const std::vector<Cylinder>& local,
+                                      const std::vector<std::vector<std::uint32_t>>& covering,
                                       const std::vector<std::vector<std::size_t>>& face_neighbours, double spacing,
                                       double normalization_length, std::size_t& measured,
                                       Progress* progress = nullptr)
 {
-  return Lazy_merging<Slicer, Measure, Cylinder>(gaps, measure, std::move(cylinders), face_neighbours, spacing,
+  return Lazy_merging<Slicer, Measure, Cylinder>(gaps, measure, local, covering, face_neighbours, spacing,
                                                  normalization_length, progress)
       .run(measured, progress);
 }
