@@ -692,7 +692,7 @@ void Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   const auto covering = internal::face_incidence(local, neighbours_.size());
   internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
     if (order == 0)
-      non_local_ = internal::merge_cylinders(gaps, measure_, local, covering, neighbours_, spacing_,
+      non_local_ = internal::merge_cylinders<ConcurrencyTag>(gaps, measure_, local, covering, neighbours_, spacing_,
                                              normalization_length_, merges_measured[0], &progress_);
     else
       grown = internal::grow_cylinders(gaps, measure_, local, covering, neighbours_, spacing_, normalization_length_,

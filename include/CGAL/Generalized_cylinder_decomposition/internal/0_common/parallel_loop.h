@@ -18,14 +18,27 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #endif
 
+#include <algorithm>
 #include <cstddef>
 #include <type_traits>
 
 namespace CGAL {
 namespace Generalized_cylinder_decomposition {
 namespace internal {
+
+// how many threads parallel_loop runs on, here and now
+template <class ConcurrencyTag>
+std::size_t concurrency()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr (std::is_convertible<ConcurrencyTag, Parallel_tag>::value)
+    return std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+#endif
+  return 1;
+}
 
 template <class ConcurrencyTag, class Process>
 void parallel_loop_without_progress(std::size_t count, const Process& process)

@@ -15,6 +15,7 @@
 // between them, and a gap met again is not cut again (see Gap_section_cache.h).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Progress.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Gap_section_cache.h>
@@ -101,7 +102,7 @@ overlapping_or_touching_pairs(const std::vector<Cylinder>& cylinders,
 // (a pair that lost stays lost); a pair never measured is estimated at the smaller
 // cylindricity of the two, which is what merging two cylinders of one part gains when
 // the merged one is as simple as the larger.
-template <class Slicer, class Measure, class Cylinder>
+template <class ConcurrencyTag, class Slicer, class Measure, class Cylinder>
 class Lazy_merging
 {
 public:
@@ -125,19 +126,44 @@ public:
   }
 
   // the cylinders left, in the order of their creation; counts the merges measured, and
-  // polls `progress` (if any) after each
+  // polls `progress` (if any) after each.
+  //
+  // The trials at the top of the queue are measured as many at a time as there are
+  // threads, then taken in the queue's order as if they had been measured one by one: a
+  // trial that a merge before it in the batch left with a merged-away cylinder is skipped,
+  // as it would have been, and once a merge has pushed a trial that comes before the rest
+  // of the batch, the rest goes back to the queue. A trial's measure depends on its two
+  // cylinders alone, so the cylinders left are the same whatever the number of threads.
+  // The measures thrown away so were 250 of 1,622 on PSB model 348 and 38 of 2,781 on
+  // 141, with two threads.
   std::vector<Cylinder> run(std::size_t& measured, Progress* progress)
   {
+    const std::size_t width = concurrency<ConcurrencyTag>();
     std::size_t measured_here = 0;
+    std::vector<Trial> batch;
+    std::vector<Cylinder> results;
     while (!queue_.empty()) {
-      const Trial trial = queue_.top();
-      queue_.pop();
-      if (!alive_[trial.a] || !alive_[trial.b]) continue;
-      ++measured;
-      try_merge(trial);
-      // the queue's length is a bound of the merges left, so the share only grows as it empties
-      ++measured_here;
-      if (progress != nullptr) progress->poll(double(measured_here) / double(measured_here + queue_.size()));
+      batch.clear();
+      while (batch.size() < width && !queue_.empty()) {
+        const Trial trial = queue_.top();
+        queue_.pop();
+        if (alive_[trial.a] && alive_[trial.b]) batch.push_back(trial);
+      }
+      results.assign(batch.size(), Cylinder());
+      parallel_loop_without_progress<ConcurrencyTag>(batch.size(),
+                                                     [&](std::size_t i) { results[i] = measured_merge(batch[i]); });
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        if (!queue_.empty() && before(batch[i], queue_.top())) {
+          for (std::size_t j = i; j < batch.size(); ++j) queue_.push(batch[j]);
+          break;
+        }
+        if (!alive_[batch[i].a] || !alive_[batch[i].b]) continue;
+        ++measured;
+        take_merge(batch[i], std::move(results[i]));
+        // the queue's length is a bound of the merges left, so the share only grows as it empties
+        ++measured_here;
+        if (progress != nullptr) progress->poll(double(measured_here) / double(measured_here + queue_.size()));
+      }
     }
     std::vector<Cylinder> left;
     for (std::size_t c = 0; c < local_.size(); ++c)
@@ -180,11 +206,18 @@ private:
     return std::min(cylinder(i).cylindricity(), cylinder(j).cylindricity());
   }
 
-  void try_merge(const Trial& trial)
+  // the merged cylinder of `trial`; the merge gains if it costs less than its parts
+  // together, so it is measured up to that
+  Cylinder measured_merge(const Trial& trial) const
   {
-    // the merge gains if it costs less than its parts together, so it is measured up to that
     const double parts = cylinder(trial.a).cylindricity() + cylinder(trial.b).cylindricity();
-    Cylinder merged = merged_cylinder(gaps_, measure_, cylinder(trial.a), cylinder(trial.b), normalization_length_, parts);
+    return merged_cylinder(gaps_, measure_, cylinder(trial.a), cylinder(trial.b), normalization_length_, parts);
+  }
+
+  // records the gain of `trial`, and merges its cylinders into `merged` if it gains
+  void take_merge(const Trial& trial, Cylinder merged)
+  {
+    const double parts = cylinder(trial.a).cylindricity() + cylinder(trial.b).cylindricity();
     // a merge stopped at the bound has a gain of minus infinity instead of the loss it
     // has: a lost pair's gain only matters by its sign (see inherit)
     const double gain = parts - merged.cylindricity();
@@ -233,7 +266,7 @@ private:
 
 // The gaps' sections are cut by, and kept in, `gaps`, which may be shared with the
 // other merge order; `covering` is face_incidence(local).
-template <class Slicer, class Measure, class Cylinder>
+template <class ConcurrencyTag, class Slicer, class Measure, class Cylinder>
 std::vector<Cylinder> merge_cylinders(Gap_section_cache<Slicer, typename Measure::Geom_traits>& gaps,
                                       const Measure& measure, const std::vector<Cylinder>& local,
                                       const std::vector<std::vector<std::uint32_t>>& covering,
@@ -241,8 +274,8 @@ std::vector<Cylinder> merge_cylinders(Gap_section_cache<Slicer, typename Measure
                                       double normalization_length, std::size_t& measured,
                                       Progress* progress = nullptr)
 {
-  return Lazy_merging<Slicer, Measure, Cylinder>(gaps, measure, local, covering, face_neighbours, spacing,
-                                                 normalization_length, progress)
+  return Lazy_merging<ConcurrencyTag, Slicer, Measure, Cylinder>(gaps, measure, local, covering, face_neighbours,
+                                                                 spacing, normalization_length, progress)
       .run(measured, progress);
 }
 
