@@ -693,7 +693,7 @@ void Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   internal::parallel_loop<ConcurrencyTag>(2, [&](std::size_t order) {
     if (order == 0)
       non_local_ = internal::merge_cylinders<ConcurrencyTag>(gaps, measure_, local, covering, neighbours_, spacing_,
-                                             normalization_length_, merges_measured[0], &progress_);
+                                                             normalization_length_, merges_measured[0], &progress_);
     else
       grown = internal::grow_cylinders(gaps, measure_, local, covering, neighbours_, spacing_, normalization_length_,
                                        merges_measured[1], &progress_);

@@ -15,8 +15,8 @@
 // between them, and a gap met again is not cut again (see Gap_section_cache.h).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Progress.h>
-#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Gap_section_cache.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Measured_cylinder.h>
