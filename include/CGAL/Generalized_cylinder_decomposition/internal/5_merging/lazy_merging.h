@@ -147,7 +147,7 @@ public:
       while (batch.size() < width && !queue_.empty()) {
         const Trial trial = queue_.top();
         queue_.pop();
-        if (alive_[trial.a] && alive_[trial.b]) batch.push_back(trial);
+        if (live(trial)) batch.push_back(trial);
       }
       results.assign(batch.size(), Cylinder());
       parallel_loop_without_progress<ConcurrencyTag>(batch.size(),
@@ -157,7 +157,7 @@ public:
           for (std::size_t j = i; j < batch.size(); ++j) queue_.push(batch[j]);
           break;
         }
-        if (!alive_[batch[i].a] || !alive_[batch[i].b]) continue;
+        if (!live(batch[i])) continue;
         ++measured;
         take_merge(batch[i], std::move(results[i]));
         // the queue's length is a bound of the merges left, so the share only grows as it empties
@@ -201,6 +201,15 @@ private:
     if (id >= local_.size()) merged_[id - local_.size()] = Cylinder();
   }
 
+  // whether neither cylinder of `trial` was merged away
+  bool live(const Trial& trial) const { return alive_[trial.a] && alive_[trial.b]; }
+
+  // what the two cylinders of `trial` cost apart: the bound a merge must stay under
+  double parts(const Trial& trial) const
+  {
+    return cylinder(trial.a).cylindricity() + cylinder(trial.b).cylindricity();
+  }
+
   double estimate(std::uint32_t i, std::uint32_t j) const
   {
     return std::min(cylinder(i).cylindricity(), cylinder(j).cylindricity());
@@ -210,17 +219,15 @@ private:
   // together, so it is measured up to that
   Cylinder measured_merge(const Trial& trial) const
   {
-    const double parts = cylinder(trial.a).cylindricity() + cylinder(trial.b).cylindricity();
-    return merged_cylinder(gaps_, measure_, cylinder(trial.a), cylinder(trial.b), normalization_length_, parts);
+    return merged_cylinder(gaps_, measure_, cylinder(trial.a), cylinder(trial.b), normalization_length_, parts(trial));
   }
 
   // records the gain of `trial`, and merges its cylinders into `merged` if it gains
   void take_merge(const Trial& trial, Cylinder merged)
   {
-    const double parts = cylinder(trial.a).cylindricity() + cylinder(trial.b).cylindricity();
     // a merge stopped at the bound has a gain of minus infinity instead of the loss it
     // has: a lost pair's gain only matters by its sign (see inherit)
-    const double gain = parts - merged.cylindricity();
+    const double gain = parts(trial) - merged.cylindricity();
     known_gain_[key(trial.a, trial.b)] = gain;
     if (!(gain > 0.)) return;
     release(trial.a);
