@@ -21,6 +21,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <random>
 #include <vector>
 
 namespace {
@@ -315,4 +316,51 @@ TEST(Local_cylinders, CoverIsTheSheetBetweenProfilesNotATube)
   EXPECT_TRUE(tube.contains(on_sheet));
   EXPECT_TRUE(tube.contains(on_handle)) << "the tube cover takes in what lies beside the cylinder";
   EXPECT_FALSE(tube.contains(past_the_end));
+}
+
+// The sheet test passes over runs of profile points whose bounding box is out of reach;
+// it must answer as a test of every point does. Two wobbly profiles of 150 points (ten
+// runs), and points scattered around them, some exactly at the reach of a profile point.
+TEST(Local_cylinders, SheetTestAnswersAsEveryPointTested)
+{
+  using Profile = Slicer::Profile;
+  std::vector<Profile> profiles(2);
+  std::vector<std::vector<GI::Vec3>> points(2);
+  for (std::size_t j = 0; j < 2; ++j)
+    for (int k = 0; k < 150; ++k) {
+      const double angle = 2. * pi * k / 150.;
+      const double radius = 1. + 0.3 * std::sin(5. * angle + double(j));
+      const GI::Vec3 p{radius * std::cos(angle), radius * std::sin(angle), 0.5 * double(j) + 0.05 * std::cos(3. * angle)};
+      profiles[j].points.push_back(Point_3(p[0], p[1], p[2]));
+      points[j].push_back(p);
+    }
+  const std::vector<GI::Vec3> axis_points{{0., 0., 0.}, {0., 0., 0.5}};
+  // lengths of exact binary fractions, so that the region's reach is this one to the bit
+  const double sheet_distance = 0.25, reach = sheet_distance * 0.5;
+  const GI::Cover_region<Profile> sheet(profiles, axis_points, 1.5, true, sheet_distance);
+  const auto every_point = [&](const GI::Vec3& c) {
+    if (!(c[2] >= 0. && c[2] <= 0.5)) return false;
+    for (const auto& profile : points)
+      for (const GI::Vec3& p : profile) {
+        const GI::Vec3 d = GI::sub(c, p);
+        if (GI::dot(d, d) <= reach * reach) return true;
+      }
+    return false;
+  };
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5), height(0., 0.5);
+  std::vector<GI::Vec3> probes;
+  for (int i = 0; i < 4000; ++i) probes.push_back({coordinate(random), coordinate(random), height(random)});
+  for (std::size_t k = 0; k < 150; k += 7) {
+    const GI::Vec3& p = points[0][k];
+    probes.push_back({p[0] + reach, p[1], std::max(p[2], 0.)});
+    probes.push_back({p[0], p[1] - reach, std::max(p[2], 0.)});
+  }
+  std::size_t inside = 0;
+  for (const GI::Vec3& c : probes) {
+    ASSERT_EQ(sheet.contains(c), every_point(c)) << c[0] << " " << c[1] << " " << c[2];
+    inside += every_point(c);
+  }
+  EXPECT_GT(inside, 100u) << "the probes must find the sheet often for the test to say something";
+  EXPECT_LT(inside, probes.size() - 100u);
 }

@@ -236,8 +236,9 @@ public:
     };
     forward(start);
     seen_before(start);
+    const std::size_t start_id = id(start);
     for (std::optional<Segment> s = adjacent(start, true); s; s = adjacent(*s, true)) {
-      if (id(*s) == id(start)) return true;
+      if (id(*s) == start_id) return true;
       if (seen_before(*s)) break;
       forward(*s);
     }

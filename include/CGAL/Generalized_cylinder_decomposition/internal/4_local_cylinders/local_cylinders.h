@@ -34,7 +34,6 @@
 #include <cstddef>
 #include <optional>
 #include <type_traits>
-#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -124,8 +123,9 @@ public:
     direction_ = scale(axis, 1. / length_);
     for (std::size_t j = 0; j < profiles.size(); ++j) {
       plane_parameters_.push_back(dot(sub(axis_points[j], start_), direction_));
-      std::vector<Vec3> points;
-      for (const auto& p : profiles[j].points) points.push_back(to_array(p));
+      Profile_points points;
+      for (const auto& p : profiles[j].points) points.points.push_back(to_array(p));
+      points.boxes = chunk_boxes(points.points);
       profile_points_.push_back(std::move(points));
     }
   }
@@ -143,10 +143,53 @@ public:
   }
 
 private:
+  // A profile's points, and the bounding box of each run of `chunk` consecutive ones: a
+  // run whose box is out of reach is skipped, since most faces a cover looks at are near
+  // a few points of a profile and far from the rest.
+  static constexpr std::size_t chunk = 16;
+  struct Box { Vec3 low, high; };
+  struct Profile_points
+  {
+    std::vector<Vec3> points;
+    std::vector<Box> boxes;
+  };
+
+  static std::vector<Box> chunk_boxes(const std::vector<Vec3>& points)
+  {
+    std::vector<Box> boxes;
+    for (std::size_t first = 0; first < points.size(); first += chunk) {
+      Box box{points[first], points[first]};
+      for (std::size_t i = first; i < std::min(points.size(), first + chunk); ++i)
+        for (int k = 0; k < 3; ++k) {
+          box.low[k] = std::min(box.low[k], points[i][k]);
+          box.high[k] = std::max(box.high[k], points[i][k]);
+        }
+      boxes.push_back(box);
+    }
+    return boxes;
+  }
+
+  // Whether some point of profile j is within `reach` of c, decided by the points' own
+  // test; a box is passed over only when it is out of reach by more than rounding could
+  // make up, so the answer is the one a test of every point gives.
   bool near_profile(const Vec3& c, std::size_t j, double reach) const
   {
-    for (const Vec3& p : profile_points_[j])
-      if (dot(sub(c, p), sub(c, p)) <= reach * reach) return true;
+    const Profile_points& profile = profile_points_[j];
+    const double skipped_beyond = reach * reach * (1. + 1e-9);
+    for (std::size_t b = 0; b < profile.boxes.size(); ++b) {
+      const Box& box = profile.boxes[b];
+      double outside = 0.;
+      for (int k = 0; k < 3; ++k) {
+        const double excess = std::max({0., box.low[k] - c[k], c[k] - box.high[k]});
+        outside += excess * excess;
+      }
+      if (outside > skipped_beyond) continue;
+      const std::size_t end = std::min(profile.points.size(), (b + 1) * chunk);
+      for (std::size_t i = b * chunk; i < end; ++i) {
+        const Vec3 d = sub(c, profile.points[i]);
+        if (dot(d, d) <= reach * reach) return true;
+      }
+    }
     return false;
   }
 
@@ -155,7 +198,7 @@ private:
   bool follow_profiles_;
   double sheet_distance_;
   std::vector<double> plane_parameters_;
-  std::vector<std::vector<Vec3>> profile_points_;
+  std::vector<Profile_points> profile_points_;
 };
 
 // The faces the profiles cross, and those reached from them across edges whose centroid
@@ -171,11 +214,19 @@ std::vector<typename Slicer::face_descriptor> covered_faces(const Slicer& slicer
     const std::array<Vec3, 3> p = face_points(f, tm, slicer.vertex_point_map());
     return region.contains(scale(add(add(p[0], p[1]), p[2]), 1. / 3.));
   };
-  std::unordered_set<std::size_t> seen;
+  // a mark per face of the mesh: clearing it costs a bit per face, far less than the
+  // hashing of the faces looked at
+  std::vector<bool> seen(num_faces(tm), false);
+  const auto first_sight = [&](face_descriptor f) {
+    const std::size_t i = get(face_index, f);
+    if (seen[i]) return false;
+    seen[i] = true;
+    return true;
+  };
   std::vector<face_descriptor> covered, pending;
   for (const Profile& profile : profiles)
     for (face_descriptor f : profile.faces)
-      if (seen.insert(get(face_index, f)).second) {
+      if (first_sight(f)) {
         covered.push_back(f);
         pending.push_back(f);
       }
@@ -186,7 +237,7 @@ std::vector<typename Slicer::face_descriptor> covered_faces(const Slicer& slicer
       const face_descriptor g = face(opposite(h, tm), tm);
       if (g == boost::graph_traits<std::decay_t<decltype(tm)>>::null_face()) continue;
       // a face found outside stays outside: it is looked at once, from whichever side
-      if (!seen.insert(get(face_index, g)).second || !inside(g)) continue;
+      if (!first_sight(g) || !inside(g)) continue;
       covered.push_back(g);
       pending.push_back(g);
     }

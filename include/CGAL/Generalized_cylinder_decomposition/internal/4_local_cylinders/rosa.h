@@ -109,7 +109,7 @@ struct Normal_moments
 {
   double weight = 0.;
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // its lower triangle; the rest stays zero
   std::size_t segments = 0;
 };
 
@@ -126,11 +126,12 @@ std::optional<Normal_moments> normal_moments(const Slicer& slicer, const typenam
         const Vec3& n = normals[get(slicer.face_index_map(), f)];
         moments.weight += length;
         // written out: the products of Eigen's length * e * e.transpose(), in its order,
-        // without the temporary matrix it evaluates the outer product into per segment
+        // without the temporary matrix it evaluates the outer product into per segment;
+        // the lower triangle alone, the only part the self-adjoint solver reads
         for (int i = 0; i < 3; ++i) {
           const double weighted = length * n[i];
           moments.first(i) += weighted;
-          for (int j = 0; j < 3; ++j) moments.second(i, j) += weighted * n[j];
+          for (int j = 0; j <= i; ++j) moments.second(i, j) += weighted * n[j];
         }
         ++moments.segments;
       });

@@ -76,10 +76,12 @@ overlapping_or_touching_pairs(const std::vector<Cylinder>& cylinders,
     const auto visit = [&](std::size_t f) {
       if (face_stamp[f] == c) return;
       face_stamp[f] = c;
-      for (std::uint32_t d : covering[f])
-        if (d > c && stamp[d] != c) {
-          stamp[d] = c;
-          pairs.emplace_back(c, d);
+      // a face's cylinders are in increasing order: those after c are its pairs
+      const auto& around = covering[f];
+      for (auto d = std::upper_bound(around.begin(), around.end(), c); d != around.end(); ++d)
+        if (stamp[*d] != c) {
+          stamp[*d] = c;
+          pairs.emplace_back(c, *d);
         }
     };
     for (std::size_t f : cylinders[c].faces) {
