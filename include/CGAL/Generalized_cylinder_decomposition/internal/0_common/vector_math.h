@@ -100,15 +100,19 @@ int winding_number(const Profile& profile, const Plane_frame& frame, const Vec3&
 {
   int winding = 0;
   const std::size_t n = profile.points.size();
+  if (n == 0) return 0;
+  // each point's coordinates are computed once, as the end of one edge and the start of the next
+  const Vec2 first = frame.coordinates(to_array(profile.points[0]), center);
+  Vec2 a = first;
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 a = frame.coordinates(to_array(profile.points[i]), center);
-    const Vec2 b = frame.coordinates(to_array(profile.points[(i + 1) % n]), center);
+    const Vec2 b = i + 1 < n ? frame.coordinates(to_array(profile.points[i + 1]), center) : first;
     const double side = cross(sub(b, a), sub(Vec2{0., 0.}, a));
     if (a[1] <= 0.) {
       if (b[1] > 0. && side > 0.) ++winding;
     } else if (b[1] <= 0. && side < 0.) {
       --winding;
     }
+    a = b;
   }
   return winding;
 }

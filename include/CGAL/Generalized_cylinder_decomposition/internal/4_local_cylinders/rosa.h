@@ -123,16 +123,23 @@ std::optional<Normal_moments> normal_moments(const Slicer& slicer, const typenam
       plane, point, face,
       [&](const typename Slicer::Point_3& a, const typename Slicer::Point_3& b, typename Slicer::face_descriptor f) {
         const double length = norm(sub(to_array(b), to_array(a)));
-        const Vec3& n = normals[get(slicer.face_index_map(), f)];
+        // a copy: the sums below are then not taken to alias the table, which would
+        // reload the normal after each of them
+        const Vec3 n = normals[get(slicer.face_index_map(), f)];
         moments.weight += length;
         // written out: the products of Eigen's length * e * e.transpose(), in its order,
         // without the temporary matrix it evaluates the outer product into per segment;
         // the lower triangle alone, the only part the self-adjoint solver reads
-        for (int i = 0; i < 3; ++i) {
-          const double weighted = length * n[i];
-          moments.first(i) += weighted;
-          for (int j = 0; j <= i; ++j) moments.second(i, j) += weighted * n[j];
-        }
+        const double w0 = length * n[0], w1 = length * n[1], w2 = length * n[2];
+        moments.first(0) += w0;
+        moments.first(1) += w1;
+        moments.first(2) += w2;
+        moments.second(0, 0) += w0 * n[0];
+        moments.second(1, 0) += w1 * n[0];
+        moments.second(1, 1) += w1 * n[1];
+        moments.second(2, 0) += w2 * n[0];
+        moments.second(2, 1) += w2 * n[1];
+        moments.second(2, 2) += w2 * n[2];
         ++moments.segments;
       });
   if (!found) return std::nullopt;
