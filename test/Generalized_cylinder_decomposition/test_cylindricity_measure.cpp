@@ -302,11 +302,14 @@ TEST(Cylindricity_measure, WithinABoundTheSameOrNotValid)
     EXPECT_EQ(e.profile_variation, full.profile_variation);
     EXPECT_EQ(e.control_profile_indices, full.control_profile_indices);
     EXPECT_EQ(e.rectified_control_profiles, full.rectified_control_profiles);
+    ASSERT_EQ(e.sections.size(), full.sections.size());
+    for (std::size_t i = 0; i < e.sections.size(); ++i) EXPECT_EQ(e.sections[i].points, full.sections[i].points);
   }
   for (double bound : {value, 0.5 * (full.straightness + value), full.straightness, 0.}) {
     const Evaluation e = measure(full.sections, 1., bound);
     EXPECT_FALSE(e.is_valid) << bound;
     EXPECT_EQ(e.cylindricity, std::numeric_limits<double>::infinity()) << bound;
+    EXPECT_TRUE(e.sections.empty()) << "a stopped measure keeps no copy of the sections";
   }
 }
 

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -111,8 +112,9 @@ public:
     for (const Point_3& p : axis) polyline.push_back(internal::to_array(p));
     const std::vector<internal::Axis_sample> samples =
         internal::resample_axis(polyline, profile_spacing_ * normalization_length, 3, 512);
-    Evaluation evaluation = evaluate_sections(internal::sections_along<Slicer, GeomTraits>(slicer, samples),
-                                              normalization_length);
+    std::vector<Section> sections = internal::sections_along<Slicer, GeomTraits>(slicer, samples);
+    Evaluation evaluation = evaluate_sections(sections, normalization_length);
+    evaluation.sections = std::move(sections);
     evaluation.axis.assign(axis.begin(), axis.end());
     finish_straightness(evaluation, normalization_length);
     return evaluation;
@@ -126,8 +128,8 @@ public:
   Evaluation operator()(const SectionRange& sections, double normalization_length = 1.) const
   {
     check_normalization(normalization_length);
-    std::vector<Section> copy(sections.begin(), sections.end());
-    Evaluation evaluation = evaluate_sections(std::move(copy), normalization_length);
+    Evaluation evaluation = evaluate_sections(sections, normalization_length);
+    evaluation.sections.assign(sections.begin(), sections.end());
     for (const Section& s : evaluation.sections) evaluation.axis.push_back(s.axis_point);
     finish_straightness(evaluation, normalization_length);
     return evaluation;
@@ -140,20 +142,23 @@ public:
   evaluation returned is then not valid, its cylindricity infinite. A valid one is the
   same, to the last bit, as the overload without `bound` returns. The decomposition
   measures so the merges it tries, since a merge that costs at least its two parts
-  together is not made, whatever it costs.
+  together is not made, whatever it costs. An evaluation that is not valid holds no
+  sections: most merges tried are stopped, and copying their sections would cost more than
+  measuring them until they stop.
   */
   template <class SectionRange>
   Evaluation operator()(const SectionRange& sections, double normalization_length, double bound) const
   {
     check_normalization(normalization_length);
-    std::vector<Section> copy(sections.begin(), sections.end());
     std::vector<Point_3> axis;
-    for (const Section& s : copy) axis.push_back(s.axis_point);
+    for (const Section& s : sections) axis.push_back(s.axis_point);
     const double es = straightness(axis, normalization_length);
     Evaluation evaluation;
-    if (es < bound)
-      evaluation = evaluate_sections(std::move(copy), normalization_length,
+    if (es < bound) {
+      evaluation = evaluate_sections(sections, normalization_length,
                                      [&](double ev) { return es + profile_weight_ * ev >= bound; });
+      if (evaluation.is_valid) evaluation.sections.assign(sections.begin(), sections.end());
+    }
     evaluation.axis = std::move(axis);
     finish_straightness(evaluation, normalization_length);
     return evaluation;
@@ -201,20 +206,22 @@ private:
     return polyline;
   }
 
-  // Ev and the control profiles of `sections`; Es and the total are set afterwards. Not
-  // valid if `reached(Ev so far)` stopped the measure (see internal::profile_variation).
-  template <class Reached = internal::Unbounded>
-  Evaluation evaluate_sections(std::vector<Section> sections, double normalization_length,
+  // Ev and the control profiles of `sections`; the sections themselves, Es and the total
+  // are set afterwards. Not valid if `reached(Ev so far)` stopped the measure (see
+  // internal::profile_variation).
+  template <class SectionRange, class Reached = internal::Unbounded>
+  Evaluation evaluate_sections(const SectionRange& sections, double normalization_length,
                                Reached reached = Reached()) const
   {
     Evaluation evaluation;
-    evaluation.sections = std::move(sections);
-    if (evaluation.sections.size() < 2) return evaluation;
+    if (std::distance(sections.begin(), sections.end()) < 2) return evaluation;
     std::vector<internal::Section_points> points;
-    for (const Section& s : evaluation.sections) {
+    points.reserve(std::size_t(std::distance(sections.begin(), sections.end())));
+    for (const Section& s : sections) {
       internal::Section_points section;
       section.axis_point = internal::to_array(s.axis_point);
       section.axis_direction = internal::to_array(s.axis_direction);
+      section.points.reserve(s.points.size());
       for (const Point_3& p : s.points) section.points.push_back(internal::to_array(p));
       section.closed = s.closed;
       if (section.points.empty()) return evaluation;
