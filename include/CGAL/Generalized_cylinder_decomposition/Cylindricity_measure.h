@@ -143,8 +143,7 @@ public:
   same, to the last bit, as the overload without `bound` returns. The decomposition
   measures so the merges it tries, since a merge that costs at least its two parts
   together is not made, whatever it costs. An evaluation that is not valid holds no
-  sections: most merges tried are stopped, and copying their sections would cost more than
-  measuring them until they stop.
+  sections: a merge tried and stopped would copy every point of its profiles for nothing.
   */
   template <class SectionRange>
   Evaluation operator()(const SectionRange& sections, double normalization_length, double bound) const
