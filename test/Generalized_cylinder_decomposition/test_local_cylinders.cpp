@@ -358,8 +358,9 @@ TEST(Local_cylinders, SheetTestAnswersAsEveryPointTested)
   }
   std::size_t inside = 0;
   for (const GI::Vec3& c : probes) {
-    ASSERT_EQ(sheet.contains(c), every_point(c)) << c[0] << " " << c[1] << " " << c[2];
-    inside += every_point(c);
+    const bool expected = every_point(c);
+    ASSERT_EQ(sheet.contains(c), expected) << c[0] << " " << c[1] << " " << c[2];
+    inside += expected;
   }
   EXPECT_GT(inside, 100u) << "the probes must find the sheet often for the test to say something";
   EXPECT_LT(inside, probes.size() - 100u);

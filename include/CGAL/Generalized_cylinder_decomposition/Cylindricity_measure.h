@@ -213,9 +213,10 @@ private:
                                Reached reached = Reached()) const
   {
     Evaluation evaluation;
-    if (std::distance(sections.begin(), sections.end()) < 2) return evaluation;
+    const auto count = std::distance(sections.begin(), sections.end());
+    if (count < 2) return evaluation;
     std::vector<internal::Section_points> points;
-    points.reserve(std::size_t(std::distance(sections.begin(), sections.end())));
+    points.reserve(std::size_t(count));
     for (const Section& s : sections) {
       internal::Section_points section;
       section.axis_point = internal::to_array(s.axis_point);
