@@ -673,13 +673,66 @@ TEST(Gap_section_cache, AGapKeptIsTheGapCutAgain)
     }
   };
   GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> cache(slicer, spacing);
-  expect_same(cache(a, b));
+  std::vector<Section> first_scratch, second_scratch, no_gap_scratch;
+  const std::vector<Section>& first = cache(a, b, first_scratch);
+  expect_same(first);
   EXPECT_EQ(cache.size(), 1u);
-  expect_same(cache(a, b));
+  // met again, the gap is the kept one, not cut into the scratch again
+  const std::vector<Section>& second = cache(a, b, second_scratch);
+  EXPECT_EQ(&second, &first);
+  EXPECT_TRUE(second_scratch.empty());
   EXPECT_EQ(cache.size(), 1u);
-  EXPECT_TRUE(cache(a, a).empty());
+  EXPECT_TRUE(cache(a, a, no_gap_scratch).empty());
   GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> no_room(slicer, spacing, 0);
-  expect_same(no_room(a, b));
+  std::vector<Section> not_kept_scratch;
+  const std::vector<Section>& not_kept = no_room(a, b, not_kept_scratch);
+  EXPECT_EQ(&not_kept, &not_kept_scratch);
+  expect_same(not_kept);
   EXPECT_EQ(no_room.size(), 0u);
 }
 
+
+// A merge trial measures the sections of both halves and of the gap between them in one
+// order along the axis, every normal turned forward, without touching the halves: a
+// half whose normals run the other way is turned in copies. Whether the gap's sections
+// are the cache's kept ones or cut for the trial alone changes nothing.
+TEST(Merged_sections, OneOrderAlongTheAxisAndTheHalvesUntouched)
+{
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::straight_tube();
+  const GCD::Profile_slicer<Mesh> slicer(shape.mesh);
+  using Section = GI::Dense_section<Kernel>;
+  const auto cut = [&](double z, double direction) {
+    Section s;
+    EXPECT_TRUE((GI::cut_dense_section<GCD::Profile_slicer<Mesh>, Kernel>(slicer, {0., 0., z}, {0., 0., direction}, s)));
+    return s;
+  };
+  std::vector<Section> lower, upper;
+  // each half's sections a spacing apart, so that the one gap is between the halves
+  const double spacing = 0.02;
+  for (double z : {0.20, 0.22, 0.24, 0.26}) lower.push_back(cut(z, 1.));
+  for (double z : {0.80, 0.78, 0.76, 0.74}) upper.push_back(cut(z, -1.));  // runs down
+  GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> keeping(slicer, spacing), no_room(slicer, spacing, 0);
+  const GI::Merged_sections<Kernel> kept_gap(lower, upper, keeping);
+  const GI::Merged_sections<Kernel> own_gap(lower, upper, no_room);
+  EXPECT_EQ(keeping.size(), 1u);
+  EXPECT_EQ(no_room.size(), 0u);
+  const std::size_t gap = GI::gap_sections(slicer, lower.back(), upper.back(), spacing).size();
+  ASSERT_GT(gap, 5u);
+  for (const GI::Merged_sections<Kernel>* trial : {&kept_gap, &own_gap}) {
+    ASSERT_EQ(trial->size(), lower.size() + upper.size() + gap);
+    const std::vector<Section> copied = trial->materialized();
+    std::size_t i = 0;
+    double previous_z = -1.;
+    for (const GCD::Cross_section<Kernel>& s : trial->cross_sections()) {
+      EXPECT_GT(s.axis_point.z(), previous_z);
+      EXPECT_GT(s.axis_direction.z(), 0.);
+      previous_z = s.axis_point.z();
+      EXPECT_EQ(copied[i].section.points, s.points);
+      EXPECT_EQ(copied[i].section.axis_direction, s.axis_direction);
+      ++i;
+    }
+    EXPECT_EQ(copied.front().faces, lower.front().faces);
+    EXPECT_EQ(copied.back().faces, upper.front().faces);
+  }
+  for (const Section& s : upper) EXPECT_LT(s.section.axis_direction.z(), 0.);
+}

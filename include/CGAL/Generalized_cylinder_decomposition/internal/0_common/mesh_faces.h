@@ -20,6 +20,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <vector>
 
@@ -57,6 +58,8 @@ template <class FaceRange, class FaceIndexMap>
 std::vector<std::size_t> face_indices(const FaceRange& faces, FaceIndexMap face_index)
 {
   std::vector<std::size_t> indices;
+  // reserved, not grown: the indices of a section are kept for as long as the section
+  indices.reserve(std::size_t(std::distance(std::begin(faces), std::end(faces))));
   for (auto f : faces) indices.push_back(get(face_index, f));
   sort_unique(indices);
   return indices;

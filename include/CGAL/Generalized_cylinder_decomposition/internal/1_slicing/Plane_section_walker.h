@@ -257,6 +257,7 @@ public:
     const bool closed = traverse(
         start, [&](const Segment& s) { forward_path.push_back(s); },
         [&](const Segment& s) { backward_path.push_back(s); }, visited);
+    if (backward_path.empty()) return to_profile(forward_path, closed);  // closed, or open at `start`
     std::reverse(backward_path.begin(), backward_path.end());
     backward_path.insert(backward_path.end(), forward_path.begin(), forward_path.end());
     return to_profile(backward_path, closed);
@@ -368,24 +369,29 @@ private:
   }
 
   // The points of the path, without its zero-length segments (where the plane passes a
-  // hair away from a vertex, two crossings may round to the same point).
+  // hair away from a vertex, two crossings may round to the same point), compacted in
+  // place rather than copied: the writes stay behind the reads, and the first point, which
+  // a closed path's last one is compared with, is kept aside.
   Profile_type to_profile(const std::vector<Segment>& path, bool closed) const
   {
-    std::vector<Point_3> points;
+    Profile_type profile;
+    profile.closed = closed;
+    std::vector<Point_3>& points = profile.points;
     points.reserve(path.size() + 1);
     for (const Segment& s : path) points.push_back(point(s.source));
     if (!closed) points.push_back(point(path.back().target));
-    Profile_type profile;
-    profile.closed = closed;
-    profile.points.reserve(points.size());
     profile.faces.reserve(path.size());
     const std::size_t n = points.size();
+    const Point_3 first = points.front();
+    std::size_t kept = 0;
     for (std::size_t i = 0; i < path.size(); ++i) {
-      if (points[i] == points[closed ? (i + 1) % n : i + 1]) continue;
-      profile.points.push_back(points[i]);
+      const std::size_t after = closed ? (i + 1) % n : i + 1;
+      if (points[i] == (after == 0 ? first : points[after])) continue;
+      points[kept++] = points[i];
       profile.faces.push_back(path[i].face);
     }
-    if (!closed) profile.points.push_back(points.back());
+    if (!closed) points[kept++] = points[n - 1];
+    points.resize(kept);
     if (closed && profile.points.size() < 3) {
       profile.closed = false;
       profile.faces.resize(profile.points.empty() ? 0 : profile.points.size() - 1);

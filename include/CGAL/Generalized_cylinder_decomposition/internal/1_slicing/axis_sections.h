@@ -116,8 +116,8 @@ std::vector<Cross_section<GeomTraits>> sections_along(const Slicer& slicer, cons
   for (const Axis_sample& sample : samples) {
     const Point_3 p(sample.point[0], sample.point[1], sample.point[2]);
     const Vector_3 t(sample.tangent[0], sample.tangent[1], sample.tangent[2]);
-    if (const auto profile = enclosing_profile(slicer, p, t))
-      sections.push_back(Cross_section<GeomTraits>{p, t, profile->points, profile->closed});
+    if (auto profile = enclosing_profile(slicer, p, t))
+      sections.push_back(Cross_section<GeomTraits>{p, t, std::move(profile->points), profile->closed});
   }
   return sections;
 }

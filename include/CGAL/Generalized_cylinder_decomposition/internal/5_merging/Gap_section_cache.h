@@ -48,19 +48,26 @@ public:
   {
   }
 
-  // the sections between `a` and `b`, as gap_sections() cuts them
-  Sections operator()(const Dense_section<GeomTraits>& a, const Dense_section<GeomTraits>& b)
+  // the sections between `a` and `b`, as gap_sections() cuts them: either kept ones,
+  // which are never changed nor erased, or `scratch` (given empty) when the gap has none
+  // or is not kept. Kept sections are given by reference, not copied: a trial only reads
+  // them, and only a merge that is made copies them (see Merged_sections).
+  const Sections& operator()(const Dense_section<GeomTraits>& a, const Dense_section<GeomTraits>& b,
+                             Sections& scratch)
   {
     const Gap_ends ends = gap_ends(a, b);
-    if (!(ends.length > 1.5 * spacing_)) return Sections();
+    if (!(ends.length > 1.5 * spacing_)) return scratch;
     const Key key = key_of(ends);
-    if (const Sections* kept = find(key)) return *kept;  // kept sections are never changed nor erased
-    Sections cut = sections_in_gap<Slicer, GeomTraits>(slicer_, ends, spacing_);
+    if (const Sections* kept = find(key)) return *kept;
+    scratch = sections_in_gap<Slicer, GeomTraits>(slicer_, ends, spacing_);
     std::size_t points = 0;
-    for (const auto& s : cut) points += s.section.points.size();
+    for (const auto& s : scratch) points += s.section.points.size();
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (points_kept_ + points <= maximum_points_ && cut_.emplace(key, cut).second) points_kept_ += points;
-    return cut;
+    if (points_kept_ + points > maximum_points_) return scratch;
+    // a gap cut by two trials at once is kept once: both cuts are the same sections
+    const auto [kept, added] = cut_.emplace(key, std::move(scratch));
+    if (added) points_kept_ += points;
+    return kept->second;
   }
 
   // how many gaps are kept

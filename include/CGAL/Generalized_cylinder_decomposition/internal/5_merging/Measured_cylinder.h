@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <type_traits>
@@ -74,22 +75,31 @@ struct Measures_within_a_bound<Measure, SectionRange,
 {
 };
 
-// Measures `sections` with `measure`. With a finite `bound`, the evaluation may be not
-// valid where the cylindricity is at least `bound`, if the measure can stop there.
+// Measures `sections`, a range of `Cross_section` in order along the axis, with
+// `measure`. With a finite `bound`, the evaluation may be not valid where the
+// cylindricity is at least `bound`, if the measure can stop there.
+template <class Measure, class CrossSectionRange>
+typename Measure::Evaluation measure_cross_sections(const Measure& measure, const CrossSectionRange& sections,
+                                                    double normalization_length,
+                                                    double bound = std::numeric_limits<double>::infinity())
+{
+  if (std::distance(sections.begin(), sections.end()) < 2) return typename Measure::Evaluation();
+  if constexpr (Measures_within_a_bound<Measure, CrossSectionRange>::value)
+    if (bound < std::numeric_limits<double>::infinity()) return measure(sections, normalization_length, bound);
+  return measure(sections, normalization_length);
+}
+
+// Measures the profiles of `sections` (see measure_cross_sections).
 template <class Measure, class GeomTraits>
 typename Measure::Evaluation measure_sections(const Measure& measure,
                                               const std::vector<Dense_section<GeomTraits>>& sections,
                                               double normalization_length,
                                               double bound = std::numeric_limits<double>::infinity())
 {
-  if (sections.size() < 2) return typename Measure::Evaluation();
   // a view, not a copy: the measure copies what it keeps
   const auto plain = boost::adaptors::transform(
       sections, [](const Dense_section<GeomTraits>& s) -> const Cross_section<GeomTraits>& { return s.section; });
-  using Plain_sections = std::decay_t<decltype(plain)>;
-  if constexpr (Measures_within_a_bound<Measure, Plain_sections>::value)
-    if (bound < std::numeric_limits<double>::infinity()) return measure(plain, normalization_length, bound);
-  return measure(plain, normalization_length);
+  return measure_cross_sections(measure, plain, normalization_length, bound);
 }
 
 // What a cylinder keeps of the evaluation of its sections: all of it but the measure's

@@ -36,17 +36,19 @@ namespace Generalized_cylinder_decomposition {
 namespace internal {
 
 // A + B: the sections of both in order along the axis, measured, and the faces of both
-// and of the profiles cut in the gaps, which `gaps` gives (see merged_sections). A merge
-// that costs at least `bound` is not made: it may be left not valid, without its faces,
-// as soon as the measure knows it.
+// and of the profiles cut in the gaps, which `gaps` gives (see Merged_sections). A merge
+// that costs at least `bound` is not made: it is left without its sections and faces,
+// and may be left not valid as soon as the measure knows it.
 template <class Gaps, class Measure, class Cylinder>
 Cylinder merged_cylinder(Gaps& gaps, const Measure& measure, const Cylinder& a, const Cylinder& b,
                          double normalization_length, double bound = std::numeric_limits<double>::infinity())
 {
   Cylinder merged;
-  merged.sections = merged_sections(a.sections, b.sections, gaps);
-  merged.evaluation = kept_evaluation(measure_sections(measure, merged.sections, normalization_length, bound));
-  if (!merged.evaluation.is_valid) return merged;
+  const Merged_sections<typename Measure::Geom_traits> trial(a.sections, b.sections, gaps);
+  merged.evaluation =
+      kept_evaluation(measure_cross_sections(measure, trial.cross_sections(), normalization_length, bound));
+  if (!(merged.cylindricity() < bound)) return merged;
+  merged.sections = trial.materialized();
   merged.faces = sorted_union(a.faces, b.faces);
   // the faces that sections cross outside both covers: few, mostly those of the profiles
   // cut in the gaps, so they are searched for rather than all sorted together

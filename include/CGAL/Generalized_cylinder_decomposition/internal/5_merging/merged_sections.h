@@ -17,9 +17,12 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/axis_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Measured_cylinder.h>
 
+#include <boost/range/adaptor/transformed.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <deque>
 #include <limits>
 #include <vector>
 
@@ -136,10 +139,10 @@ bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent,
   using Vector_3 = typename GeomTraits::Vector_3;
   const Point_3 point(p[0], p[1], p[2]);
   const Vector_3 normal(tangent[0], tangent[1], tangent[2]);
-  const auto profile = enclosing_profile(slicer, point, normal);
+  auto profile = enclosing_profile(slicer, point, normal);
   if (!profile) return false;
-  out.section = Cross_section<GeomTraits>{point, normal, profile->points, profile->closed};
   out.faces = face_indices(profile->faces, slicer.face_index_map());
+  out.section = Cross_section<GeomTraits>{point, normal, std::move(profile->points), profile->closed};
   center_on_profile(out);
   return true;
 }
@@ -190,55 +193,121 @@ std::vector<Dense_section<GeomTraits>> gap_sections(const Slicer& slicer, const 
   return sections_in_gap<Slicer, GeomTraits>(slicer, ends, spacing);
 }
 
-// The sections of `a` and `b` in one order along the axis: the longer one is the base,
-// each section of the other is placed by its parameter along the base's axis (see
-// placed_parameters), and gaps are filled along Hermite curves. Incompatible cylinders
-// interleave sections of unlike shapes and directions, which the measure then prices;
-// no rule decides for it.
-//
-// `gaps(s, t)` gives the sections between consecutive sections s and t, as
-// gap_sections() cuts them (see Gap_section_cache).
-template <class GeomTraits, class Gaps>
-std::vector<Dense_section<GeomTraits>> merged_sections(const std::vector<Dense_section<GeomTraits>>& a,
-                                                       const std::vector<Dense_section<GeomTraits>>& b, Gaps&& gaps)
+// Turns the plane normals of `count` sections all one way along the axis, as the measure
+// rectifies each profile in a frame carried from the previous one: `turn(i)` is called for
+// each section i whose normal `direction(i)` points backward. Where the axis points
+// `point(i)` do not say which way is forward (two sections at one point), the previous
+// normal, as turned, does.
+template <class PointOf, class DirectionOf, class Turn>
+void orient_directions(std::size_t count, const PointOf& point, const DirectionOf& direction, const Turn& turn)
 {
-  const auto& base = a.size() >= b.size() ? a : b;
-  const auto& other = a.size() >= b.size() ? b : a;
-  const std::vector<double> t = arc_parameters(base);
-  struct Placed { double t; const Dense_section<GeomTraits>* section; };
-  std::vector<Placed> placed;
-  for (std::size_t i = 0; i < base.size(); ++i) placed.push_back({t[i], &base[i]});
-  const std::vector<double> other_t = placed_parameters(base, t, other);
-  for (std::size_t j = 0; j < other.size(); ++j) placed.push_back({other_t[j], &other[j]});
-  std::stable_sort(placed.begin(), placed.end(), [](const Placed& x, const Placed& y) { return x.t < y.t; });
-  std::vector<Dense_section<GeomTraits>> merged;
-  for (std::size_t i = 0; i < placed.size(); ++i) {
-    if (i > 0)
-      for (auto& g : gaps(*placed[i - 1].section, *placed[i].section))
-        merged.push_back(std::move(g));
-    merged.push_back(*placed[i].section);
+  Vec3 previous{0., 0., 0.};
+  for (std::size_t i = 0; i < count; ++i) {
+    Vec3 forward = sub(point(i + 1 == count ? i : i + 1), point(i == 0 ? 0 : i - 1));
+    if (!(norm(forward) > 0.)) forward = previous;
+    if (dot(direction(i), forward) < 0.) turn(i);
+    previous = direction(i);
   }
-  orient_along_axis(merged);
-  return merged;
 }
 
-// Turns the plane normals of `sections` all one way along the axis, as the measure
-// rectifies each profile in a frame carried from the previous one. Where the axis points
-// do not say which way is forward (two sections at one point), the previous normal does.
+// Turns the plane normals of `sections` all one way along the axis (see orient_directions).
 template <class GeomTraits>
 void orient_along_axis(std::vector<Dense_section<GeomTraits>>& sections)
 {
-  Vec3 previous{0., 0., 0.};
-  for (std::size_t i = 0; i < sections.size(); ++i) {
-    const Vec3 before = section_point(sections[i == 0 ? 0 : i - 1]);
-    const Vec3 after = section_point(sections[i + 1 == sections.size() ? i : i + 1]);
-    Vec3 forward = sub(after, before);
-    if (!(norm(forward) > 0.)) forward = previous;
-    auto& direction = sections[i].section.axis_direction;
-    if (dot(to_array(direction), forward) < 0.) direction = -direction;
-    previous = to_array(direction);
-  }
+  orient_directions(
+      sections.size(), [&](std::size_t i) { return section_point(sections[i]); },
+      [&](std::size_t i) { return to_array(sections[i].section.axis_direction); },
+      [&](std::size_t i) { sections[i].section.axis_direction = -sections[i].section.axis_direction; });
 }
+
+// The sections of a merge trial, `a`'s and `b`'s in one order along the axis with the
+// sections of the gaps between them, referred to rather than copied: a trial that stops
+// at its bound would copy every profile point of both halves for nothing. Only a merge
+// that is made copies them (see materialized). What it refers to (the halves, and the
+// gaps the cache keeps) must outlive it; it owns the sections cut in gaps the cache does
+// not keep, and the profiles whose plane normal it turns (see orient_along_axis), in
+// deques, so that what it refers to stays where it is.
+template <class GeomTraits>
+class Merged_sections
+{
+public:
+  using Section = Dense_section<GeomTraits>;
+  using Sections = std::vector<Section>;
+
+  // The longer of `a` and `b` is the base, each section of the other is placed by its
+  // parameter along the base's axis (see placed_parameters), and gaps are filled along
+  // Hermite curves. Incompatible cylinders interleave sections of unlike shapes and
+  // directions, which the measure then prices; no rule decides for it.
+  //
+  // `gaps(s, t, scratch)` gives the sections between consecutive sections s and t, as
+  // gap_sections() cuts them: either sections it keeps, or `scratch` filled with them
+  // (see Gap_section_cache).
+  template <class Gaps>
+  Merged_sections(const Sections& a, const Sections& b, Gaps&& gaps)
+  {
+    const Sections& base = a.size() >= b.size() ? a : b;
+    const Sections& other = a.size() >= b.size() ? b : a;
+    const std::vector<double> t = arc_parameters(base);
+    struct Placed { double t; const Section* section; };
+    std::vector<Placed> placed;
+    placed.reserve(base.size() + other.size());
+    for (std::size_t i = 0; i < base.size(); ++i) placed.push_back({t[i], &base[i]});
+    const std::vector<double> other_t = placed_parameters(base, t, other);
+    for (std::size_t j = 0; j < other.size(); ++j) placed.push_back({other_t[j], &other[j]});
+    std::stable_sort(placed.begin(), placed.end(), [](const Placed& x, const Placed& y) { return x.t < y.t; });
+    order_.reserve(placed.size());
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      if (i > 0) {
+        const Sections& between = gaps(*placed[i - 1].section, *placed[i].section, cut_.emplace_back());
+        for (const Section& g : between) order_.push_back({&g, &g.section});
+      }
+      order_.push_back({placed[i].section, &placed[i].section->section});
+    }
+    orient_along_axis();
+  }
+
+  std::size_t size() const { return order_.size(); }
+
+  // the cross-sections in order, a view for the measure
+  auto cross_sections() const
+  {
+    return boost::adaptors::transform(
+        order_, [](const Entry& e) -> const Cross_section<GeomTraits>& { return *e.section; });
+  }
+
+  // the sections in order, copied
+  Sections materialized() const
+  {
+    Sections sections;
+    sections.reserve(order_.size());
+    for (const Entry& e : order_) sections.push_back(Section{*e.section, e.source->faces});
+    return sections;
+  }
+
+private:
+  struct Entry
+  {
+    const Section* source;                     // its faces, and its profile unless turned
+    const Cross_section<GeomTraits>* section;  // the profile with its normal as measured
+  };
+
+  // orient_directions() of the sections in order, turning copies, not the originals
+  void orient_along_axis()
+  {
+    orient_directions(
+        order_.size(), [&](std::size_t i) { return to_array(order_[i].section->axis_point); },
+        [&](std::size_t i) { return to_array(order_[i].section->axis_direction); },
+        [&](std::size_t i) {
+          Cross_section<GeomTraits>& turned = turned_.emplace_back(*order_[i].section);
+          turned.axis_direction = -turned.axis_direction;
+          order_[i].section = &turned;
+        });
+  }
+
+  std::vector<Entry> order_;
+  std::deque<Sections> cut_;                       // gaps cut for this trial alone
+  std::deque<Cross_section<GeomTraits>> turned_;   // profiles with their normal turned
+};
 
 // Keeps sections at least `spacing` apart along the axis, the two ends included, and at
 // most `maximum_count` of them, so that a cylinder merged many times is described as
