@@ -151,15 +151,16 @@ public:
     check_normalization(normalization_length);
     std::vector<Point_3> axis;
     for (const Section& s : sections) axis.push_back(s.axis_point);
-    const double es = straightness(axis, normalization_length);
+    // Es first, once: it decides whether Ev is measured at all, then completes the total
+    const internal::Straightness es = axis_straightness(axis, normalization_length);
     Evaluation evaluation;
-    if (es < bound) {
+    if (es.value < bound) {
       evaluation = evaluate_sections(sections, normalization_length,
-                                     [&](double ev) { return es + profile_weight_ * ev >= bound; });
+                                     [&](double ev) { return es.value + profile_weight_ * ev >= bound; });
       if (evaluation.is_valid) evaluation.sections.assign(sections.begin(), sections.end());
     }
     evaluation.axis = std::move(axis);
-    finish_straightness(evaluation, normalization_length);
+    set_straightness(evaluation, es);
     return evaluation;
   }
 
@@ -170,8 +171,7 @@ public:
   double straightness(const PointRange& axis, double normalization_length = 1.) const
   {
     check_normalization(normalization_length);
-    return internal::straightness(normalized_polyline(axis, normalization_length), description_length_, tolerance_)
-        .value;
+    return axis_straightness(axis, normalization_length).value;
   }
   /// @}
 
@@ -241,10 +241,20 @@ private:
     return evaluation;
   }
 
+  template <class PointRange>
+  internal::Straightness axis_straightness(const PointRange& axis, double normalization_length) const
+  {
+    return internal::straightness(normalized_polyline(axis, normalization_length), description_length_, tolerance_);
+  }
+
   void finish_straightness(Evaluation& evaluation, double normalization_length) const
   {
-    const internal::Straightness es = internal::straightness(normalized_polyline(evaluation.axis, normalization_length),
-                                                             description_length_, tolerance_);
+    set_straightness(evaluation, axis_straightness(evaluation.axis, normalization_length));
+  }
+
+  // Es of the evaluation's axis, and the total
+  void set_straightness(Evaluation& evaluation, const internal::Straightness& es) const
+  {
     evaluation.straightness = es.value;
     evaluation.axis_control_points = es.control_points;
     evaluation.cylindricity = evaluation.is_valid

@@ -225,7 +225,7 @@ void orient_along_axis(std::vector<Dense_section<GeomTraits>>& sections)
 // at its bound would copy every profile point of both halves for nothing. Only a merge
 // that is made copies them (see materialized). What it refers to (the halves, and the
 // gaps the cache keeps) must outlive it; it owns the sections cut in gaps the cache does
-// not keep, and the profiles whose plane normal it turns (see orient_along_axis), in
+// not keep, and the profiles whose plane normal it turns (see turn_forward), in
 // deques, so that what it refers to stays where it is.
 template <class GeomTraits>
 class Merged_sections
@@ -263,7 +263,7 @@ public:
       }
       order_.push_back({placed[i].section, &placed[i].section->section});
     }
-    orient_along_axis();
+    turn_forward();
   }
 
   std::size_t size() const { return order_.size(); }
@@ -292,7 +292,7 @@ private:
   };
 
   // orient_directions() of the sections in order, turning copies, not the originals
-  void orient_along_axis()
+  void turn_forward()
   {
     orient_directions(
         order_.size(), [&](std::size_t i) { return to_array(order_[i].section->axis_point); },
