@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -31,6 +32,7 @@
 #include <utility>
 #include <iterator>
 #include <map>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -622,6 +624,37 @@ TEST(Non_local_cylinders, TheCheaperOfTwoCylindersOfTheSameCoverIsKept)
   GI::take_cheaper_of_same_cover(merged, {priced(nearly, 0.3)}, grid.area, 0.9);
   EXPECT_EQ(merged.front().faces, nearly.faces);
   EXPECT_EQ(merged.front().cost, 0.3);
+}
+
+// The pairs of covers that share a face or an edge, against that definition, with more
+// covers than a block of the masks holds (512): small boxes scattered over a grid.
+TEST(Lazy_merging, PairsAreTheCoversThatShareAFaceOrAnEdge)
+{
+  const Face_grid grid(60, 60);
+  std::mt19937 random(7);
+  std::vector<Cover_only> covers;
+  for (int k = 0; k < 1100; ++k) {
+    const std::size_t x = random() % 56, y = random() % 56;
+    covers.push_back(cover_of({grid.box(x, x + random() % 4, y, y + random() % 4)}));
+  }
+  const auto pairs =
+      GI::overlapping_or_touching_pairs(covers, GI::face_incidence(covers, grid.area.size()), grid.neighbours);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> expected;
+  for (std::uint32_t i = 0; i < covers.size(); ++i) {
+    std::vector<bool> near(grid.area.size(), false);  // the cover of i and its neighbours
+    for (std::size_t f : covers[i].faces) {
+      near[f] = true;
+      for (std::size_t g : grid.neighbours[f]) near[g] = true;
+    }
+    for (std::uint32_t j = i + 1; j < covers.size(); ++j)
+      if (std::any_of(covers[j].faces.begin(), covers[j].faces.end(), [&](std::size_t f) { return near[f]; }))
+        expected.emplace_back(i, j);
+  }
+  EXPECT_EQ(pairs, expected);
+  const auto across_blocks = [](const auto& p) { return p.first < 512 && p.second >= 512; };
+  const auto in_second_block = [](const auto& p) { return p.first >= 512; };
+  EXPECT_TRUE(std::any_of(expected.begin(), expected.end(), across_blocks));
+  EXPECT_TRUE(std::any_of(expected.begin(), expected.end(), in_second_block));
 }
 
 // Sections for a fresh description are cut from the first axis point to the last, so that

@@ -109,6 +109,7 @@ public:
   {
     check_normalization(normalization_length);
     std::vector<internal::Vec3> polyline;
+    polyline.reserve(std::size_t(std::distance(axis.begin(), axis.end())));
     for (const Point_3& p : axis) polyline.push_back(internal::to_array(p));
     const std::vector<internal::Axis_sample> samples =
         internal::resample_axis(polyline, profile_spacing_ * normalization_length, 3, 512);
@@ -150,6 +151,7 @@ public:
   {
     check_normalization(normalization_length);
     std::vector<Point_3> axis;
+    axis.reserve(std::size_t(std::distance(sections.begin(), sections.end())));
     for (const Section& s : sections) axis.push_back(s.axis_point);
     // Es first, once: it decides whether Ev is measured at all, then completes the total
     const internal::Straightness es = axis_straightness(axis, normalization_length);
@@ -201,6 +203,7 @@ private:
   static std::vector<internal::Vec3> normalized_polyline(const PointRange& axis, double normalization_length)
   {
     std::vector<internal::Vec3> polyline;
+    polyline.reserve(std::size_t(std::distance(axis.begin(), axis.end())));
     for (const Point_3& p : axis) polyline.push_back(internal::scale(internal::to_array(p), 1. / normalization_length));
     return polyline;
   }
@@ -213,22 +216,16 @@ private:
                                Reached reached = Reached()) const
   {
     Evaluation evaluation;
-    const auto count = std::distance(sections.begin(), sections.end());
-    if (count < 2) return evaluation;
-    std::vector<internal::Section_points> points;
-    points.reserve(std::size_t(count));
+    // the profile variation reads the sections where they are, by index
+    std::vector<const Section*> in_order;
     for (const Section& s : sections) {
-      internal::Section_points section;
-      section.axis_point = internal::to_array(s.axis_point);
-      section.axis_direction = internal::to_array(s.axis_direction);
-      section.points.reserve(s.points.size());
-      for (const Point_3& p : s.points) section.points.push_back(internal::to_array(p));
-      section.closed = s.closed;
-      if (section.points.empty()) return evaluation;
-      points.push_back(std::move(section));
+      if (s.points.empty()) return evaluation;
+      in_order.push_back(&s);
     }
+    if (in_order.size() < 2) return evaluation;
     const internal::Profile_variation variation =
-        internal::profile_variation(points, samples_per_profile_, tolerance_, normalization_length, reached);
+        internal::profile_variation(internal::Dereferenced<const Section*>{in_order}, samples_per_profile_, tolerance_,
+                                    normalization_length, reached);
     if (variation.stopped) return evaluation;
     evaluation.profile_variation = variation.value;
     evaluation.control_profile_indices = variation.control_profile_indices;

@@ -14,12 +14,15 @@
 // a negative or fractional count or index is undefined behaviour. And the PLY headers the
 // reader does not survive.
 
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <system_error>
 
 namespace CGAL {
 namespace Generalized_cylinder_decomposition {
@@ -53,18 +56,40 @@ inline bool counts_fit(double vertices, double faces, double vertex_bytes, doubl
 inline bool next_off_line(std::istream& in, std::string& line)
 {
   while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
+    const std::size_t comment = line.find('#');
+    if (comment != std::string::npos) line.resize(comment);
     if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
   }
   return false;
 }
 
-// true when `token` is an integer in [0, bound), which is then `value`
-inline bool integer_below(const std::string& token, double bound, double& value)
+// the next word of `text`, which then starts after it; empty when there is none. Words
+// are separated by white space, as `>>` into a string separates them: a stream per face
+// was most of the time this check took.
+inline std::string_view next_word(std::string_view& text)
 {
-  std::istringstream number(token);
-  char rest = 0;
-  return (number >> value) && !(number >> rest) && value >= 0. && value < bound && value == std::floor(value);
+  const auto is_space = [](char c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
+  std::size_t begin = 0;
+  while (begin < text.size() && is_space(text[begin])) ++begin;
+  std::size_t end = begin;
+  while (end < text.size() && !is_space(text[end])) ++end;
+  const std::string_view word = text.substr(begin, end - begin);
+  text.remove_prefix(end);
+  return word;
+}
+
+// true when `token` is an integer in [0, bound), which is then `value`: a number, as `>>`
+// into a double reads one (a sign may lead), with nothing after it
+inline bool integer_below(std::string_view token, double bound, double& value)
+{
+  // from_chars takes a minus but not a plus
+  if (!token.empty() && token.front() == '+') {
+    token.remove_prefix(1);
+    if (!token.empty() && (token.front() == '+' || token.front() == '-')) return false;
+  }
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return error == std::errc() && end == token.data() + token.size() && value >= 0. && value < bound &&
+         value == std::floor(value);
 }
 
 // every face, after the vertices: a vertex count of at least 1 and at most the number of
@@ -77,13 +102,11 @@ inline bool off_faces_are_integers(std::istream& in, std::size_t vertices, std::
     if (!next_off_line(in, line)) return true;  // too short: the reader finds it
   for (std::size_t f = 0; f < faces; ++f) {
     if (!next_off_line(in, line)) return true;
-    std::istringstream words(line);
-    std::string token;
-    words >> token;
+    std::string_view words(line);
     double count = 0., index = 0.;
-    bool valid = integer_below(token, double(vertices) + 1., count) && count >= 1.;
+    bool valid = integer_below(next_word(words), double(vertices) + 1., count) && count >= 1.;
     for (std::size_t k = 0; valid && k < std::size_t(count); ++k)
-      valid = (words >> token) && integer_below(token, double(vertices), index);
+      valid = integer_below(next_word(words), double(vertices), index);
     if (!valid) {
       error = "face " + std::to_string(f) + " of the OFF file has a vertex count or index that is not an integer "
               "in range";

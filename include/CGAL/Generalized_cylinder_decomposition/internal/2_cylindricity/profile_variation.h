@@ -59,9 +59,10 @@ struct Profile_variation
 };
 
 // The length-weighted centroid of a profile; its first point when it has no length.
-inline Vec3 polyline_centroid(const std::vector<Vec3>& points, bool closed)
+template <class PointRange>
+Vec3 polyline_centroid(const PointRange& points, bool closed)
 {
-  return length_weighted_centroid(points, closed).value_or(points[0]);
+  return length_weighted_centroid(points, closed).value_or(to_array(points[0]));
 }
 
 inline double signed_area(const std::vector<Vec2>& polygon)
@@ -106,18 +107,19 @@ inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, s
 {
   // a profile of one point (found by the fuzzer) has no segment to walk along
   if (curve.size() < 2) return std::vector<Vec2>(count, curve.empty() ? Vec2{0., 0.} : curve.front());
-  std::vector<Vec2> path;
+  // a closed curve is walked from its anchor once around; an open one as it is, in place
+  std::vector<Vec2> around;
   if (closed) {
     const auto [segment, t] = anchor_on_positive_x(curve);
     const std::size_t n = curve.size();
     const Vec2& a = curve[segment];
     const Vec2& b = curve[(segment + 1) % n];
-    path.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
-    for (std::size_t k = 1; k <= n; ++k) path.push_back(curve[(segment + k) % n]);
-    path.push_back(path.front());
-  } else {
-    path = curve;
+    around.reserve(n + 2);
+    around.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+    for (std::size_t k = 1; k <= n; ++k) around.push_back(curve[(segment + k) % n]);
+    around.push_back(around.front());
   }
+  const std::vector<Vec2>& path = closed ? around : curve;
   const std::vector<double> length = arc_lengths(path);
   const double total = length.back();
   std::vector<Vec2> samples;
@@ -209,32 +211,56 @@ inline std::size_t best_cyclic_offset(const Rectified_curve& a, const Rectified_
   return best;
 }
 
+// The curve `lambda` of the way from `a` to `b` (matched with `offset`), written into
+// `result`, whose storage is reused: the measure interpolates once per section it tests.
+inline void interpolate_into(const Rectified_curve& a, const Rectified_curve& b, std::size_t offset, double lambda,
+                             Rectified_curve& result)
+{
+  result.closed = a.closed && b.closed;
+  const std::size_t n = std::min(a.samples.size(), b.samples.size());
+  result.samples.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2& p = a.samples[k];
+    const Vec2& q = b.samples[(k + offset) % b.samples.size()];
+    result.samples[k] = {(1. - lambda) * p[0] + lambda * q[0], (1. - lambda) * p[1] + lambda * q[1]};
+  }
+}
+
 inline Rectified_curve interpolate(const Rectified_curve& a, const Rectified_curve& b, std::size_t offset,
                                    double lambda)
 {
   Rectified_curve result;
-  result.closed = a.closed && b.closed;
-  const std::size_t n = std::min(a.samples.size(), b.samples.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec2& p = a.samples[k];
-    const Vec2& q = b.samples[(k + offset) % b.samples.size()];
-    result.samples.push_back({(1. - lambda) * p[0] + lambda * q[0], (1. - lambda) * p[1] + lambda * q[1]});
-  }
+  interpolate_into(a, b, offset, lambda, result);
   return result;
 }
+
+// The sections the functions below take: any type with `axis_point`, `axis_direction`,
+// `points` (a random-access range of points or Vec3s) and `closed`, as Section_points and
+// Cross_section have, in a range with `size()` and `operator[]`, such as a vector or the
+// view below; read where they are, not copied.
+
+// Pointers to sections seen as the sections themselves.
+template <class Pointer>
+struct Dereferenced
+{
+  const std::vector<Pointer>& pointers;
+  std::size_t size() const { return pointers.size(); }
+  decltype(auto) operator[](std::size_t i) const { return *pointers[i]; }
+};
 
 // The frames carried along the axis: u_0 points from the first profile's centroid to its
 // farthest point (a choice made by the shape, not the coordinate system), then each u_i
 // is u_{i-1} made orthogonal to the next axis direction.
-inline std::vector<Plane_frame> transported_frames(const std::vector<Section_points>& sections,
-                                                   const std::vector<Vec3>& centroids)
+template <class SectionRange>
+std::vector<Plane_frame> transported_frames(const SectionRange& sections, const std::vector<Vec3>& centroids)
 {
   std::vector<Plane_frame> frames;
-  const Vec3 t0 = normalized(sections[0].axis_direction);
+  frames.reserve(centroids.size());
+  const Vec3 t0 = normalized(to_array(sections[0].axis_direction));
   Vec3 reference = any_orthogonal(t0);
   double farthest = 0.;
-  for (const Vec3& p : sections[0].points) {
-    Vec3 d = sub(p, centroids[0]);
+  for (const auto& point : sections[0].points) {
+    Vec3 d = sub(to_array(point), centroids[0]);
     d = sub(d, scale(t0, dot(d, t0)));
     if (norm(d) > farthest) {
       farthest = norm(d);
@@ -242,8 +268,8 @@ inline std::vector<Plane_frame> transported_frames(const std::vector<Section_poi
     }
   }
   frames.emplace_back(t0, reference);
-  for (std::size_t i = 1; i < sections.size(); ++i) {
-    const Vec3 t = normalized(sections[i].axis_direction);
+  for (std::size_t i = 1; i < centroids.size(); ++i) {
+    const Vec3 t = normalized(to_array(sections[i].axis_direction));
     Vec3 u = sub(frames.back().u, scale(t, dot(frames.back().u, t)));
     if (norm(u) < 1e-6) u = any_orthogonal(t);
     frames.emplace_back(t, u);
@@ -251,21 +277,28 @@ inline std::vector<Plane_frame> transported_frames(const std::vector<Section_poi
   return frames;
 }
 
-inline std::vector<Rectified_curve> rectify(const std::vector<Section_points>& sections, std::size_t samples,
-                                            double normalization_length)
+template <class SectionRange>
+std::vector<Rectified_curve> rectify(const SectionRange& sections, std::size_t samples, double normalization_length)
 {
+  const std::size_t count = sections.size();
   std::vector<Vec3> centroids;
-  for (const Section_points& s : sections) centroids.push_back(polyline_centroid(s.points, s.closed));
+  centroids.reserve(count);
+  for (std::size_t i = 0; i < count; ++i)
+    centroids.push_back(polyline_centroid(sections[i].points, sections[i].closed));
   const std::vector<Plane_frame> frames = transported_frames(sections, centroids);
   std::vector<Rectified_curve> curves;
-  for (std::size_t i = 0; i < sections.size(); ++i) {
-    std::vector<Vec2> curve;
-    for (const Vec3& p : sections[i].points) {
-      const Vec2 q = frames[i].coordinates(p, centroids[i]);
+  curves.reserve(count);
+  std::vector<Vec2> curve;  // one buffer for every section's plane coordinates
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& section = sections[i];
+    curve.clear();
+    curve.reserve(section.points.size());
+    for (const auto& point : section.points) {
+      const Vec2 q = frames[i].coordinates(to_array(point), centroids[i]);
       curve.push_back({q[0] / normalization_length, q[1] / normalization_length});
     }
-    if (sections[i].closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
-    curves.push_back({resample(curve, sections[i].closed, samples), sections[i].closed});
+    if (section.closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
+    curves.push_back({resample(curve, section.closed, samples), section.closed});
   }
   return curves;
 }
@@ -273,8 +306,8 @@ inline std::vector<Rectified_curve> rectify(const std::vector<Section_points>& s
 // Ev for the sections, ordered along the axis, with at least two of them; if
 // `reached(Ev so far)` returns true, which the value only grows to, the measure stops
 // there and `stopped` is set (its control profiles are then incomplete).
-template <class Reached = Unbounded>
-Profile_variation profile_variation(const std::vector<Section_points>& sections, std::size_t samples,
+template <class SectionRange, class Reached = Unbounded>
+Profile_variation profile_variation(const SectionRange& sections, std::size_t samples,
                                     double tolerance, double normalization_length, Reached reached = Reached())
 {
   Profile_variation result;
@@ -282,13 +315,15 @@ Profile_variation profile_variation(const std::vector<Section_points>& sections,
   const std::vector<Rectified_curve>& curves = result.rectified;
   const std::size_t n = curves.size();
 
-  const std::vector<double> arc_length = arc_lengths(n, [&](std::size_t i) { return sections[i].axis_point; });
+  const std::vector<double> arc_length =
+      arc_lengths(n, [&](std::size_t i) { return to_array(sections[i].axis_point); });
 
   const double ends = hausdorff_distance(curves.front(), curves.back());
   if (reached(ends)) {
     result.stopped = true;
     return result;
   }
+  Rectified_curve between;  // reused by every section tested
   const auto worst_between = [&](std::size_t first, std::size_t last) {
     const std::size_t offset = best_cyclic_offset(curves[first], curves[last]);
     const double span = arc_length[last] - arc_length[first];
@@ -298,7 +333,7 @@ Profile_variation profile_variation(const std::vector<Section_points>& sections,
     for (std::size_t i = first + 1; i < last; ++i) {
       const double lambda = span > 0. ? (arc_length[i] - arc_length[first]) / span
                                       : double(i - first) / double(last - first);
-      const Rectified_curve between = interpolate(curves[first], curves[last], offset, lambda);
+      interpolate_into(curves[first], curves[last], offset, lambda, between);
       // only a section farther than the worst so far matters: the others are skipped
       // when their samples say so, and otherwise stop early
       if (samplewise_within(curves[i], between, worst.second)) continue;

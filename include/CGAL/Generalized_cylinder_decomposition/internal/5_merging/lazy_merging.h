@@ -61,36 +61,56 @@ Cylinder merged_cylinder(Gaps& gaps, const Measure& measure, const Cylinder& a, 
   return merged;
 }
 
-// The pairs (i < j) of cylinders whose covers share a face or an edge; polls `progress`
-// (if any) after each cylinder, since wide covers that overlap make this long.
+// The pairs (i < j) of cylinders whose covers share a face or an edge, in increasing
+// order; polls `progress` (if any) after each cylinder, since wide covers that overlap
+// make this long.
+//
+// The cylinders that cover a face are kept as a bit mask per face, or-ed over the faces
+// of a cover and their neighbours: a few words per face, where walking each face's list
+// of cylinders cost its length, the tens of covers that overlap there. The masks are made
+// for a block of 512 cylinders at a time, so that they take at most 64 bytes per face.
 template <class Cylinder, class FaceNeighbours>
 std::vector<std::pair<std::uint32_t, std::uint32_t>>
 overlapping_or_touching_pairs(const std::vector<Cylinder>& cylinders,
                               const std::vector<std::vector<std::uint32_t>>& covering,
                               const FaceNeighbours& neighbours, Progress* progress = nullptr)
 {
+  constexpr std::size_t block_words = 8;
+  const std::size_t count = cylinders.size(), faces = covering.size();
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  std::vector<std::uint32_t> stamp(cylinders.size(), std::uint32_t(-1));
+  std::vector<std::uint64_t> masks;
+  std::vector<std::uint64_t> reached(block_words);
   // a face is looked at once per cylinder: the faces of a cover are mostly each other's
   // neighbours, and covers overlap widely
-  std::vector<std::uint32_t> face_stamp(covering.size(), std::uint32_t(-1));
-  for (std::uint32_t c = 0; c < cylinders.size(); ++c) {
-    const auto visit = [&](std::size_t f) {
-      if (face_stamp[f] == c) return;
-      face_stamp[f] = c;
-      // a face's cylinders are in increasing order: those after c are its pairs
-      const auto& around = covering[f];
-      for (auto d = std::upper_bound(around.begin(), around.end(), c); d != around.end(); ++d)
-        if (stamp[*d] != c) {
-          stamp[*d] = c;
-          pairs.emplace_back(c, *d);
+  std::vector<std::size_t> face_stamp(faces, std::size_t(-1));
+  std::size_t stamp = 0;
+  for (std::size_t first = 0; first < count; first += 64 * block_words) {
+    const std::size_t last = std::min(count, first + 64 * block_words);
+    const std::size_t words = (last - first + 63) / 64;
+    masks.assign(faces * words, 0);
+    for (std::size_t f = 0; f < faces; ++f)
+      for (auto d = std::lower_bound(covering[f].begin(), covering[f].end(), first);
+           d != covering[f].end() && *d < last; ++d)
+        masks[f * words + (*d - first) / 64] |= std::uint64_t(1) << ((*d - first) % 64);
+    // every cylinder before the block's last finds its pairs in the block
+    for (std::size_t c = 0; c + 1 < last; ++c, ++stamp) {
+      std::fill(reached.begin(), reached.begin() + words, 0);
+      const auto visit = [&](std::size_t f) {
+        if (face_stamp[f] == stamp) return;
+        face_stamp[f] = stamp;
+        for (std::size_t w = 0; w < words; ++w) reached[w] |= masks[f * words + w];
+      };
+      for (std::size_t f : cylinders[c].faces) {
+        visit(f);
+        for (std::size_t g : neighbours[f]) visit(g);
+      }
+      for (std::size_t w = 0; w < words; ++w)
+        for (std::size_t bit = 0; reached[w] != 0 && bit < 64; ++bit) {
+          const std::size_t d = first + 64 * w + bit;
+          if ((reached[w] >> bit & 1) != 0 && d > c) pairs.emplace_back(std::uint32_t(c), std::uint32_t(d));
         }
-    };
-    for (std::size_t f : cylinders[c].faces) {
-      visit(f);
-      for (std::size_t g : neighbours[f]) visit(g);
+      if (progress != nullptr) progress->poll(0.);
     }
-    if (progress != nullptr) progress->poll(0.);
   }
   std::sort(pairs.begin(), pairs.end());
   return pairs;
