@@ -48,15 +48,11 @@ struct Sliced_part
 inline Sliced_part rectified_about_axis(const std::vector<Section_points>& sections, std::size_t samples)
 {
   Sliced_part part;
-  std::vector<Vec3> centroids;
-  for (const Section_points& s : sections) centroids.push_back(polyline_centroid(s.points, s.closed));
-  part.frames = transported_frames(sections, centroids);
+  part.frames = transported_frames(sections, profile_centroids(sections));
   part.closed = sections.front().closed;
+  std::vector<Vec2> curve;
   for (std::size_t i = 0; i < sections.size(); ++i) {
-    std::vector<Vec2> curve;
-    for (const Vec3& p : sections[i].points) curve.push_back(part.frames[i].coordinates(p, sections[i].axis_point));
-    if (part.closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
-    part.curves.push_back({resample(curve, part.closed, samples), part.closed});
+    part.curves.push_back(rectified_profile(sections[i], part.frames[i], sections[i].axis_point, 1., samples, curve));
     part.axis_points.push_back(sections[i].axis_point);
   }
   part.arc_length = arc_lengths(part.axis_points);

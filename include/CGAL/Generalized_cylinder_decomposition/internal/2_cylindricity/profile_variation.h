@@ -255,7 +255,7 @@ template <class SectionRange>
 std::vector<Plane_frame> transported_frames(const SectionRange& sections, const std::vector<Vec3>& centroids)
 {
   std::vector<Plane_frame> frames;
-  frames.reserve(centroids.size());
+  frames.reserve(sections.size());
   const Vec3 t0 = normalized(to_array(sections[0].axis_direction));
   Vec3 reference = any_orthogonal(t0);
   double farthest = 0.;
@@ -268,7 +268,7 @@ std::vector<Plane_frame> transported_frames(const SectionRange& sections, const 
     }
   }
   frames.emplace_back(t0, reference);
-  for (std::size_t i = 1; i < centroids.size(); ++i) {
+  for (std::size_t i = 1; i < sections.size(); ++i) {
     const Vec3 t = normalized(to_array(sections[i].axis_direction));
     Vec3 u = sub(frames.back().u, scale(t, dot(frames.back().u, t)));
     if (norm(u) < 1e-6) u = any_orthogonal(t);
@@ -277,29 +277,46 @@ std::vector<Plane_frame> transported_frames(const SectionRange& sections, const 
   return frames;
 }
 
+// The length-weighted centroid of each section's profile.
+template <class SectionRange>
+std::vector<Vec3> profile_centroids(const SectionRange& sections)
+{
+  std::vector<Vec3> centroids;
+  centroids.reserve(sections.size());
+  for (std::size_t i = 0; i < sections.size(); ++i)
+    centroids.push_back(polyline_centroid(sections[i].points, sections[i].closed));
+  return centroids;
+}
+
+// The profile of `section` in the plane coordinates of `frame` about `origin`, in units of
+// `length`, counterclockwise when closed, resampled with `samples` points; `curve` is a
+// buffer for the plane coordinates, reused from one section to the next.
+template <class Section>
+Rectified_curve rectified_profile(const Section& section, const Plane_frame& frame, const Vec3& origin,
+                                  double length, std::size_t samples, std::vector<Vec2>& curve)
+{
+  curve.clear();
+  curve.reserve(section.points.size());
+  for (const auto& point : section.points) {
+    const Vec2 q = frame.coordinates(to_array(point), origin);
+    curve.push_back({q[0] / length, q[1] / length});
+  }
+  if (section.closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
+  return {resample(curve, section.closed, samples), section.closed};
+}
+
+// Each section's profile about its centroid, in its transported frame, in units of
+// `normalization_length`.
 template <class SectionRange>
 std::vector<Rectified_curve> rectify(const SectionRange& sections, std::size_t samples, double normalization_length)
 {
-  const std::size_t count = sections.size();
-  std::vector<Vec3> centroids;
-  centroids.reserve(count);
-  for (std::size_t i = 0; i < count; ++i)
-    centroids.push_back(polyline_centroid(sections[i].points, sections[i].closed));
+  const std::vector<Vec3> centroids = profile_centroids(sections);
   const std::vector<Plane_frame> frames = transported_frames(sections, centroids);
   std::vector<Rectified_curve> curves;
-  curves.reserve(count);
-  std::vector<Vec2> curve;  // one buffer for every section's plane coordinates
-  for (std::size_t i = 0; i < count; ++i) {
-    const auto& section = sections[i];
-    curve.clear();
-    curve.reserve(section.points.size());
-    for (const auto& point : section.points) {
-      const Vec2 q = frames[i].coordinates(to_array(point), centroids[i]);
-      curve.push_back({q[0] / normalization_length, q[1] / normalization_length});
-    }
-    if (section.closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
-    curves.push_back({resample(curve, section.closed, samples), section.closed});
-  }
+  curves.reserve(sections.size());
+  std::vector<Vec2> curve;
+  for (std::size_t i = 0; i < sections.size(); ++i)
+    curves.push_back(rectified_profile(sections[i], frames[i], centroids[i], normalization_length, samples, curve));
   return curves;
 }
 
