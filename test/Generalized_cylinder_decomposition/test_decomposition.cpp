@@ -8,6 +8,7 @@
 
 #include <CGAL/generalized_cylinder_decomposition.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/greedy_growth.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/lazy_merging.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/boundary_refinement.h>
 
 #include <CGAL/Polyhedron_3.h>
@@ -25,6 +26,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,6 +38,40 @@
 #include <random>
 #include <set>
 #include <vector>
+
+// Every allocation of this thread through operator new is counted, so that a test can
+// tell that a piece of code allocates nothing (the library's containers allocate through
+// std::allocator, hence operator new). Every form the program may call is replaced, so
+// that what one form allocates the matching form frees (the sanitizers check it).
+namespace {
+thread_local std::size_t allocations_of_this_thread = 0;
+
+void* counted_allocation(std::size_t size)
+{
+  ++allocations_of_this_thread;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) { return counted_allocation(size); }
+void* operator new[](std::size_t size) { return counted_allocation(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept
+{
+  ++allocations_of_this_thread;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept
+{
+  ++allocations_of_this_thread;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace GCD = CGAL::Generalized_cylinder_decomposition;
 namespace GI = GCD::internal;
@@ -768,4 +805,47 @@ TEST(Merged_sections, OneOrderAlongTheAxisAndTheHalvesUntouched)
     EXPECT_EQ(copied.back().faces, upper.front().faces);
   }
   for (const Section& s : upper) EXPECT_LT(s.section.axis_direction.z(), 0.);
+}
+
+// A merge trial that stops at its bound allocates nothing once the gap between its halves
+// is cut and kept and the thread's buffers have grown to it: the measure and the trial's
+// assembly work in buffers of the thread. The first trial cuts the gap (the cache keeps
+// its sections) and grows the buffers; the trials after it count no allocation, whether
+// the measure stops at Es or after Ev (the bound equal to the merge's whole cylindricity).
+TEST(Lazy_merging, AStoppedTrialAllocatesNothing)
+{
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::vase();
+  const GCD::Profile_slicer<Mesh> slicer(shape.mesh);
+  using Section = GI::Dense_section<Kernel>;
+  using Measure = GCD::Cylindricity_measure<Kernel>;
+  using Cylinder = GI::Measured_cylinder<Kernel, Measure::Evaluation>;
+  const Measure measure;
+  const double spacing = 0.02;
+  const auto half = [&](std::initializer_list<double> heights) {
+    Cylinder c;
+    for (double z : heights) {
+      Section s;
+      EXPECT_TRUE((GI::cut_dense_section<GCD::Profile_slicer<Mesh>, Kernel>(slicer, {0., 0., z}, {0., 0., 1.}, s)));
+      c.faces = GI::sorted_union(c.faces, s.faces);
+      c.sections.push_back(std::move(s));
+    }
+    c.evaluation = GI::kept_evaluation(GI::measure_sections(measure, c.sections, 1.));
+    return c;
+  };
+  const Cylinder lower = half({0.15, 0.17, 0.19, 0.21}), upper = half({0.55, 0.57, 0.59, 0.61});
+  ASSERT_TRUE(lower.evaluation.is_valid && upper.evaluation.is_valid);
+  GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> gaps(slicer, spacing);
+  const Cylinder whole = GI::merged_cylinder(gaps, measure, lower, upper, 1.);
+  ASSERT_TRUE(whole.evaluation.is_valid);
+  ASSERT_EQ(gaps.size(), 1u);
+  ASSERT_GT(whole.evaluation.control_profile_indices.size(), 2u) << "the measure inserts control profiles";
+  for (double bound : {whole.cylindricity(), 0.5 * (whole.evaluation.straightness + whole.cylindricity()),
+                       whole.evaluation.straightness, 0.}) {
+    GI::merged_cylinder(gaps, measure, lower, upper, 1., bound);  // grows the buffers
+    const std::size_t before = allocations_of_this_thread;
+    const Cylinder stopped = GI::merged_cylinder(gaps, measure, lower, upper, 1., bound);
+    const std::size_t allocations = allocations_of_this_thread - before;
+    EXPECT_FALSE(stopped.evaluation.is_valid) << bound;
+    EXPECT_EQ(allocations, 0u) << bound;
+  }
 }

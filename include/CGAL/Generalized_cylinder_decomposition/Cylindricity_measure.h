@@ -21,6 +21,7 @@
 #include <iterator>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -144,24 +145,30 @@ public:
   same, to the last bit, as the overload without `bound` returns. The decomposition
   measures so the merges it tries, since a merge that costs at least its two parts
   together is not made, whatever it costs. An evaluation that is not valid holds no
-  sections: a merge tried and stopped would copy every point of its profiles for nothing.
+  sections, no axis and no control points, only its straightness `Es`: a merge tried and
+  stopped would copy every point of its profiles for nothing.
   */
   template <class SectionRange>
   Evaluation operator()(const SectionRange& sections, double normalization_length, double bound) const
   {
     check_normalization(normalization_length);
-    std::vector<Point_3> axis;
-    axis.reserve(std::size_t(std::distance(sections.begin(), sections.end())));
+    // the axis in a buffer of the thread: a stopped trial allocates nothing for it
+    thread_local std::vector<Point_3> axis;
+    axis.clear();
     for (const Section& s : sections) axis.push_back(s.axis_point);
     // Es first, once: it decides whether Ev is measured at all, then completes the total
-    const internal::Straightness es = axis_straightness(axis, normalization_length);
+    const Axis_straightness es = axis_straightness(axis, normalization_length);
     Evaluation evaluation;
-    if (es.value < bound) {
+    if (es.value < bound)
       evaluation = evaluate_sections(sections, normalization_length,
                                      [&](double ev) { return es.value + profile_weight_ * ev >= bound; });
-      if (evaluation.is_valid) evaluation.sections.assign(sections.begin(), sections.end());
+    if (!evaluation.is_valid) {
+      evaluation.straightness = es.value;
+      evaluation.cylindricity = std::numeric_limits<double>::infinity();
+      return evaluation;
     }
-    evaluation.axis = std::move(axis);
+    evaluation.sections.assign(sections.begin(), sections.end());
+    evaluation.axis.assign(axis.begin(), axis.end());
     set_straightness(evaluation, es);
     return evaluation;
   }
@@ -199,49 +206,60 @@ private:
       throw Invalid_input("Cylindricity_measure: the normalization length must be positive and finite");
   }
 
-  template <class PointRange>
-  static std::vector<internal::Vec3> normalized_polyline(const PointRange& axis, double normalization_length)
-  {
-    std::vector<internal::Vec3> polyline;
-    polyline.reserve(std::size_t(std::distance(axis.begin(), axis.end())));
-    for (const Point_3& p : axis) polyline.push_back(internal::scale(internal::to_array(p), 1. / normalization_length));
-    return polyline;
-  }
-
   // Ev and the control profiles of `sections`; the sections themselves, Es and the total
   // are set afterwards. Not valid if `reached(Ev so far)` stopped the measure (see
-  // internal::profile_variation).
+  // internal::profile_variation_in).
   template <class SectionRange, class Reached = internal::Unbounded>
   Evaluation evaluate_sections(const SectionRange& sections, double normalization_length,
                                Reached reached = Reached()) const
   {
     Evaluation evaluation;
+    // The buffers of the measure, one set per thread: a merge trial that stops allocates
+    // nothing here once they have grown to the largest trial.
+    thread_local std::vector<const Section*> in_order;
+    thread_local internal::Profile_variation_workspace workspace;
     // the profile variation reads the sections where they are, by index
-    std::vector<const Section*> in_order;
+    in_order.clear();
     for (const Section& s : sections) {
       if (s.points.empty()) return evaluation;
       in_order.push_back(&s);
     }
     if (in_order.size() < 2) return evaluation;
-    const internal::Profile_variation variation =
-        internal::profile_variation(internal::Dereferenced<const Section*>{in_order}, samples_per_profile_, tolerance_,
-                                    normalization_length, reached);
+    const internal::Profile_variation_value variation =
+        internal::profile_variation_in(internal::Dereferenced<const Section*>{in_order}, samples_per_profile_,
+                                       tolerance_, normalization_length, reached, workspace);
     if (variation.stopped) return evaluation;
     evaluation.profile_variation = variation.value;
-    evaluation.control_profile_indices = variation.control_profile_indices;
-    for (std::size_t i : variation.control_profile_indices) {
+    evaluation.control_profile_indices = workspace.insertion.control;
+    evaluation.rectified_control_profiles.reserve(workspace.insertion.control.size());
+    for (std::size_t i : workspace.insertion.control) {
       typename Evaluation::Rectified_profile profile;
-      for (const internal::Vec2& q : variation.rectified[i].samples) profile.push_back({q[0], q[1]});
+      profile.reserve(workspace.curves[i].samples.size());
+      for (const internal::Vec2& q : workspace.curves[i].samples) profile.push_back({q[0], q[1]});
       evaluation.rectified_control_profiles.push_back(std::move(profile));
     }
     evaluation.is_valid = true;
     return evaluation;
   }
 
-  template <class PointRange>
-  internal::Straightness axis_straightness(const PointRange& axis, double normalization_length) const
+  // Es of `axis` and its control points, in buffers of the thread, valid until its next
+  // measure: the merge trials measure Es with no allocation.
+  struct Axis_straightness
   {
-    return internal::straightness(normalized_polyline(axis, normalization_length), description_length_, tolerance_);
+    double value;
+    const std::vector<std::size_t>& control_points;
+  };
+
+  template <class PointRange>
+  Axis_straightness axis_straightness(const PointRange& axis, double normalization_length) const
+  {
+    thread_local std::vector<internal::Vec3> polyline;
+    thread_local internal::Insertion insertion;
+    thread_local std::vector<std::pair<std::size_t, std::size_t>> pending;
+    polyline.clear();
+    for (const Point_3& p : axis) polyline.push_back(internal::scale(internal::to_array(p), 1. / normalization_length));
+    const double value = internal::straightness_in(polyline, description_length_, tolerance_, insertion, pending);
+    return {value, insertion.control};
   }
 
   void finish_straightness(Evaluation& evaluation, double normalization_length) const
@@ -250,7 +268,7 @@ private:
   }
 
   // Es of the evaluation's axis, and the total
-  void set_straightness(Evaluation& evaluation, const internal::Straightness& es) const
+  void set_straightness(Evaluation& evaluation, const Axis_straightness& es) const
   {
     evaluation.straightness = es.value;
     evaluation.axis_control_points = es.control_points;

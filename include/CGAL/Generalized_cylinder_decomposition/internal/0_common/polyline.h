@@ -24,10 +24,17 @@ namespace internal {
 // The arc length at each of the `count` points of a polyline, `point(i)` its i-th point
 // (a `Vec2` or a `Vec3`).
 template <class PointAt>
+void arc_lengths_into(std::size_t count, const PointAt& point, std::vector<double>& length)
+{
+  length.assign(count, 0.);
+  for (std::size_t i = 1; i < count; ++i) length[i] = length[i - 1] + norm(sub(point(i), point(i - 1)));
+}
+
+template <class PointAt>
 std::vector<double> arc_lengths(std::size_t count, const PointAt& point)
 {
-  std::vector<double> length(count, 0.);
-  for (std::size_t i = 1; i < count; ++i) length[i] = length[i - 1] + norm(sub(point(i), point(i - 1)));
+  std::vector<double> length;
+  arc_lengths_into(count, point, length);
   return length;
 }
 

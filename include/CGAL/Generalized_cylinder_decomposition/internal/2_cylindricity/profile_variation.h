@@ -50,14 +50,6 @@ struct Rectified_curve
   bool closed = true;
 };
 
-struct Profile_variation
-{
-  double value = 0.;
-  std::vector<std::size_t> control_profile_indices;  // sorted, both ends included
-  std::vector<Rectified_curve> rectified;     // every section, rectified and resampled
-  bool stopped = false;                       // a bound was reached before the end
-};
-
 // The length-weighted centroid of a profile; its first point when it has no length.
 template <class PointRange>
 Vec3 polyline_centroid(const PointRange& points, bool closed)
@@ -101,29 +93,40 @@ inline std::pair<std::size_t, double> anchor_on_positive_x(const std::vector<Vec
   return best;
 }
 
-// `count` points equally spaced by arc length along the curve; a closed curve starts at
-// the anchor, an open one at its first point and ends at its last.
-inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, std::size_t count)
+// The buffers `resample_into` walks a curve with, reused from one curve to the next.
+struct Resample_buffers
 {
+  std::vector<Vec2> around;    // a closed curve from its anchor once around
+  std::vector<double> length;  // the arc length at each point of the path walked
+};
+
+// `count` points equally spaced by arc length along the curve, into `samples`; a closed
+// curve starts at the anchor, an open one at its first point and ends at its last.
+inline void resample_into(const std::vector<Vec2>& curve, bool closed, std::size_t count, Resample_buffers& buffers,
+                          std::vector<Vec2>& samples)
+{
+  samples.clear();
   // a profile of one point (found by the fuzzer) has no segment to walk along
-  if (curve.size() < 2) return std::vector<Vec2>(count, curve.empty() ? Vec2{0., 0.} : curve.front());
+  if (curve.size() < 2) {
+    samples.assign(count, curve.empty() ? Vec2{0., 0.} : curve.front());
+    return;
+  }
   // a closed curve is walked from its anchor once around; an open one as it is, in place
-  std::vector<Vec2> around;
+  std::vector<Vec2>& around = buffers.around;
   if (closed) {
     const auto [segment, t] = anchor_on_positive_x(curve);
     const std::size_t n = curve.size();
     const Vec2& a = curve[segment];
     const Vec2& b = curve[(segment + 1) % n];
-    around.reserve(n + 2);
+    around.clear();
     around.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
     for (std::size_t k = 1; k <= n; ++k) around.push_back(curve[(segment + k) % n]);
     around.push_back(around.front());
   }
   const std::vector<Vec2>& path = closed ? around : curve;
-  const std::vector<double> length = arc_lengths(path);
+  arc_lengths_into(path.size(), [&](std::size_t i) { return path[i]; }, buffers.length);
+  const std::vector<double>& length = buffers.length;
   const double total = length.back();
-  std::vector<Vec2> samples;
-  samples.reserve(count);
   const std::size_t divisions = closed ? count : std::max<std::size_t>(count - 1, 1);
   std::size_t i = 1;
   for (std::size_t k = 0; k < count; ++k) {
@@ -134,6 +137,13 @@ inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, s
     samples.push_back({path[i - 1][0] + t * (path[i][0] - path[i - 1][0]),
                        path[i - 1][1] + t * (path[i][1] - path[i - 1][1])});
   }
+}
+
+inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, std::size_t count)
+{
+  Resample_buffers buffers;
+  std::vector<Vec2> samples;
+  resample_into(curve, closed, count, buffers, samples);
   return samples;
 }
 
@@ -248,14 +258,14 @@ struct Dereferenced
   decltype(auto) operator[](std::size_t i) const { return *pointers[i]; }
 };
 
-// The frames carried along the axis: u_0 points from the first profile's centroid to its
-// farthest point (a choice made by the shape, not the coordinate system), then each u_i
-// is u_{i-1} made orthogonal to the next axis direction.
+// The frames carried along the axis, into `frames`: u_0 points from the first profile's
+// centroid to its farthest point (a choice made by the shape, not the coordinate system),
+// then each u_i is u_{i-1} made orthogonal to the next axis direction.
 template <class SectionRange>
-std::vector<Plane_frame> transported_frames(const SectionRange& sections, const std::vector<Vec3>& centroids)
+void transported_frames_into(const SectionRange& sections, const std::vector<Vec3>& centroids,
+                             std::vector<Plane_frame>& frames)
 {
-  std::vector<Plane_frame> frames;
-  frames.reserve(sections.size());
+  frames.clear();
   const Vec3 t0 = normalized(to_array(sections[0].axis_direction));
   Vec3 reference = any_orthogonal(t0);
   double farthest = 0.;
@@ -274,73 +284,129 @@ std::vector<Plane_frame> transported_frames(const SectionRange& sections, const 
     if (norm(u) < 1e-6) u = any_orthogonal(t);
     frames.emplace_back(t, u);
   }
+}
+
+template <class SectionRange>
+std::vector<Plane_frame> transported_frames(const SectionRange& sections, const std::vector<Vec3>& centroids)
+{
+  std::vector<Plane_frame> frames;
+  frames.reserve(sections.size());
+  transported_frames_into(sections, centroids, frames);
   return frames;
 }
 
-// The length-weighted centroid of each section's profile.
+// The length-weighted centroid of each section's profile, into `centroids`.
+template <class SectionRange>
+void profile_centroids_into(const SectionRange& sections, std::vector<Vec3>& centroids)
+{
+  centroids.clear();
+  for (std::size_t i = 0; i < sections.size(); ++i)
+    centroids.push_back(polyline_centroid(sections[i].points, sections[i].closed));
+}
+
 template <class SectionRange>
 std::vector<Vec3> profile_centroids(const SectionRange& sections)
 {
   std::vector<Vec3> centroids;
   centroids.reserve(sections.size());
-  for (std::size_t i = 0; i < sections.size(); ++i)
-    centroids.push_back(polyline_centroid(sections[i].points, sections[i].closed));
+  profile_centroids_into(sections, centroids);
   return centroids;
 }
 
 // The profile of `section` in the plane coordinates of `frame` about `origin`, in units of
-// `length`, counterclockwise when closed, resampled with `samples` points; `curve` is a
-// buffer for the plane coordinates, reused from one section to the next.
+// `length`, counterclockwise when closed, resampled with `samples` points into `result`;
+// `curve` (the plane coordinates) and `buffers` are reused from one section to the next.
 template <class Section>
-Rectified_curve rectified_profile(const Section& section, const Plane_frame& frame, const Vec3& origin,
-                                  double length, std::size_t samples, std::vector<Vec2>& curve)
+void rectified_profile_into(const Section& section, const Plane_frame& frame, const Vec3& origin, double length,
+                            std::size_t samples, std::vector<Vec2>& curve, Resample_buffers& buffers,
+                            Rectified_curve& result)
 {
   curve.clear();
-  curve.reserve(section.points.size());
   for (const auto& point : section.points) {
     const Vec2 q = frame.coordinates(to_array(point), origin);
     curve.push_back({q[0] / length, q[1] / length});
   }
   if (section.closed && signed_area(curve) < 0.) std::reverse(curve.begin(), curve.end());
-  return {resample(curve, section.closed, samples), section.closed};
+  resample_into(curve, section.closed, samples, buffers, result.samples);
+  result.closed = section.closed;
 }
+
+template <class Section>
+Rectified_curve rectified_profile(const Section& section, const Plane_frame& frame, const Vec3& origin,
+                                  double length, std::size_t samples, std::vector<Vec2>& curve)
+{
+  Resample_buffers buffers;
+  Rectified_curve result;
+  rectified_profile_into(section, frame, origin, length, samples, curve, buffers, result);
+  return result;
+}
+
+// What the profile variation of a range of sections is computed in: every buffer the
+// measure needs, reused from one call to the next, so that a measure that keeps one (one
+// per thread) allocates nothing once its buffers have grown to the largest trial.
+struct Profile_variation_workspace
+{
+  // the first `count` are the sections' rectified profiles; never shrunk, so that the
+  // samples of each keep their storage
+  std::vector<Rectified_curve> curves;
+  std::size_t count = 0;
+  std::vector<Vec3> centroids;
+  std::vector<Plane_frame> frames;
+  std::vector<Vec2> plane_curve;
+  Resample_buffers resample;
+  std::vector<double> axis_length;
+  Rectified_curve between;
+  Insertion insertion;  // its `control`: the control profiles, sorted, both ends included
+  std::vector<std::pair<std::size_t, std::size_t>> pending;
+};
 
 // Each section's profile about its centroid, in its transported frame, in units of
-// `normalization_length`.
+// `normalization_length`, into the first `sections.size()` curves of `workspace`.
 template <class SectionRange>
-std::vector<Rectified_curve> rectify(const SectionRange& sections, std::size_t samples, double normalization_length)
+void rectify_into(const SectionRange& sections, std::size_t samples, double normalization_length,
+                  Profile_variation_workspace& workspace)
 {
-  const std::vector<Vec3> centroids = profile_centroids(sections);
-  const std::vector<Plane_frame> frames = transported_frames(sections, centroids);
-  std::vector<Rectified_curve> curves;
-  curves.reserve(sections.size());
-  std::vector<Vec2> curve;
+  profile_centroids_into(sections, workspace.centroids);
+  transported_frames_into(sections, workspace.centroids, workspace.frames);
+  workspace.count = sections.size();
+  if (workspace.curves.size() < workspace.count) workspace.curves.resize(workspace.count);
   for (std::size_t i = 0; i < sections.size(); ++i)
-    curves.push_back(rectified_profile(sections[i], frames[i], centroids[i], normalization_length, samples, curve));
-  return curves;
+    rectified_profile_into(sections[i], workspace.frames[i], workspace.centroids[i], normalization_length, samples,
+                           workspace.plane_curve, workspace.resample, workspace.curves[i]);
 }
 
-// Ev for the sections, ordered along the axis, with at least two of them; if
-// `reached(Ev so far)` returns true, which the value only grows to, the measure stops
-// there and `stopped` is set (its control profiles are then incomplete).
-template <class SectionRange, class Reached = Unbounded>
-Profile_variation profile_variation(const SectionRange& sections, std::size_t samples,
-                                    double tolerance, double normalization_length, Reached reached = Reached())
+// The value of Ev and whether the bound stopped it, as `profile_variation_in` returns them.
+struct Profile_variation_value
 {
-  Profile_variation result;
-  result.rectified = rectify(sections, samples, normalization_length);
-  const std::vector<Rectified_curve>& curves = result.rectified;
-  const std::size_t n = curves.size();
+  double value = 0.;
+  bool stopped = false;
+};
 
-  const std::vector<double> arc_length =
-      arc_lengths(n, [&](std::size_t i) { return to_array(sections[i].axis_point); });
+// Ev for the sections, ordered along the axis, with at least two of them, computed in
+// `workspace`: the sections' rectified profiles are left in its curves, the control
+// profiles in its insertion's `control`. If `reached(Ev so far)` returns true, which the
+// value only grows to, the measure stops there and `stopped` is set (its control profiles
+// are then incomplete).
+template <class SectionRange, class Reached = Unbounded>
+Profile_variation_value profile_variation_in(const SectionRange& sections, std::size_t samples, double tolerance,
+                                             double normalization_length, Reached reached,
+                                             Profile_variation_workspace& workspace)
+{
+  Profile_variation_value result;
+  rectify_into(sections, samples, normalization_length, workspace);
+  const std::vector<Rectified_curve>& curves = workspace.curves;
+  const std::size_t n = workspace.count;
+  workspace.insertion.control.clear();
 
-  const double ends = hausdorff_distance(curves.front(), curves.back());
+  arc_lengths_into(n, [&](std::size_t i) { return to_array(sections[i].axis_point); }, workspace.axis_length);
+  const std::vector<double>& arc_length = workspace.axis_length;
+
+  const double ends = hausdorff_distance(curves.front(), curves[n - 1]);
   if (reached(ends)) {
     result.stopped = true;
     return result;
   }
-  Rectified_curve between;  // reused by every section tested
+  Rectified_curve& between = workspace.between;  // reused by every section tested
   const auto worst_between = [&](std::size_t first, std::size_t last) {
     const std::size_t offset = best_cyclic_offset(curves[first], curves[last]);
     const double span = arc_length[last] - arc_length[first];
@@ -359,11 +425,11 @@ Profile_variation profile_variation(const SectionRange& sections, std::size_t sa
     }
     return worst;
   };
-  const Insertion insertion = recursive_insertion(0, n - 1, tolerance, worst_between,
-                                                  [&](double inserted) { return reached(ends + inserted); });
-  result.value = ends + insertion.inserted_error;
-  result.stopped = insertion.stopped;
-  result.control_profile_indices = insertion.control;
+  recursive_insertion_into(
+      0, n - 1, tolerance, worst_between, [&](double inserted) { return reached(ends + inserted); },
+      workspace.insertion, workspace.pending);
+  result.value = ends + workspace.insertion.inserted_error;
+  result.stopped = workspace.insertion.stopped;
   return result;
 }
 

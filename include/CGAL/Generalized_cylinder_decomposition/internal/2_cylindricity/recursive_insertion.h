@@ -42,13 +42,20 @@ struct Unbounded
 // `worst_between(a, b)` returns the index strictly between a and b that is worst
 // approximated from a and b, with its error (an error of 0 when there is none). Only an
 // error above `tolerance` is taken, so where none is, any error up to it may be returned.
+// Into `result`, with `pending` as the stack of spans still to test, both reused from one
+// call to the next (a merge trial measures with no allocation).
 template <class WorstBetween, class Reached = Unbounded>
-Insertion recursive_insertion(std::size_t first, std::size_t last, double tolerance, WorstBetween worst_between,
-                              Reached reached = Reached())
+void recursive_insertion_into(std::size_t first, std::size_t last, double tolerance, WorstBetween worst_between,
+                              Reached reached, Insertion& result,
+                              std::vector<std::pair<std::size_t, std::size_t>>& pending)
 {
-  Insertion result;
-  result.control = {first, last};
-  std::vector<std::pair<std::size_t, std::size_t>> pending{{first, last}};
+  result.control.clear();
+  result.control.push_back(first);
+  result.control.push_back(last);
+  result.inserted_error = 0.;
+  result.stopped = false;
+  pending.clear();
+  pending.emplace_back(first, last);
   while (!pending.empty()) {
     const auto [a, b] = pending.back();
     pending.pop_back();
@@ -65,7 +72,6 @@ Insertion recursive_insertion(std::size_t first, std::size_t last, double tolera
     pending.emplace_back(worst.first, b);
   }
   sort_unique(result.control);
-  return result;
 }
 
 }  // namespace internal

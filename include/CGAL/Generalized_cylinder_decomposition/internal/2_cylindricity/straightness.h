@@ -21,31 +21,25 @@ namespace CGAL {
 namespace Generalized_cylinder_decomposition {
 namespace internal {
 
-struct Straightness
-{
-  double value = 0.;
-  std::vector<std::size_t> control_points;  // sorted indices, both ends included
-};
-
 // `axis` in normalized units. Es = C + sum of the distances d_i of the inserted points,
 // each d_i the largest distance of the axis to the current polyline, inserted while it
-// exceeds `tolerance`.
-inline Straightness straightness(const std::vector<Vec3>& axis, double description_length, double tolerance)
+// exceeds `tolerance`. Computed in `insertion` (its `control`: the control points, sorted,
+// both ends included) with `pending` as its stack, both reused from one call to the next.
+inline double straightness_in(const std::vector<Vec3>& axis, double description_length, double tolerance,
+                              Insertion& insertion, std::vector<std::pair<std::size_t, std::size_t>>& pending)
 {
-  Straightness result;
-  result.value = description_length;
-  if (axis.empty()) return result;
-  const Insertion insertion = recursive_insertion(0, axis.size() - 1, tolerance, [&](std::size_t first, std::size_t last) {
+  insertion.control.clear();
+  if (axis.empty()) return description_length;
+  const auto worst_between = [&](std::size_t first, std::size_t last) {
     std::pair<std::size_t, double> worst{first, 0.};
     for (std::size_t i = first + 1; i < last; ++i) {
       const double d = std::sqrt(squared_distance_to_segment(axis[i], axis[first], axis[last]));
       if (d > worst.second) worst = {i, d};
     }
     return worst;
-  });
-  result.value += insertion.inserted_error;
-  result.control_points = insertion.control;
-  return result;
+  };
+  recursive_insertion_into(0, axis.size() - 1, tolerance, worst_between, Unbounded(), insertion, pending);
+  return description_length + insertion.inserted_error;
 }
 
 }  // namespace internal

@@ -44,7 +44,9 @@ Cylinder merged_cylinder(Gaps& gaps, const Measure& measure, const Cylinder& a, 
                          double normalization_length, double bound = std::numeric_limits<double>::infinity())
 {
   Cylinder merged;
-  const Merged_sections<typename Measure::Geom_traits> trial(a.sections, b.sections, gaps);
+  // one workspace per thread, which the trials of the thread take in turn
+  thread_local Merge_workspace<typename Measure::Geom_traits> workspace;
+  const Merged_sections<typename Measure::Geom_traits> trial(a.sections, b.sections, gaps, workspace);
   merged.evaluation =
       kept_evaluation(measure_cross_sections(measure, trial.cross_sections(), normalization_length, bound));
   if (!(merged.cylindricity() < bound)) return merged;

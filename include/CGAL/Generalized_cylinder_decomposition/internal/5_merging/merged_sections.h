@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -32,9 +33,17 @@ namespace internal {
 
 // The arc lengths of the axis points of `sections`, a polyline in order.
 template <class GeomTraits>
+void arc_parameters_into(const std::vector<Dense_section<GeomTraits>>& sections, std::vector<double>& t)
+{
+  arc_lengths_into(sections.size(), [&](std::size_t i) { return section_point(sections[i]); }, t);
+}
+
+template <class GeomTraits>
 std::vector<double> arc_parameters(const std::vector<Dense_section<GeomTraits>>& sections)
 {
-  return arc_lengths(sections.size(), [&](std::size_t i) { return section_point(sections[i]); });
+  std::vector<double> t;
+  arc_parameters_into(sections, t);
+  return t;
 }
 
 // The parameter of `p` along the polyline of `base`'s axis points, extended beyond both
@@ -80,27 +89,40 @@ double profile_reach(const Dense_section<GeomTraits>& s)
   return total / double(s.section.points.size());
 }
 
+// The buffers placed_parameters_into works in, reused from one call to the next.
+struct Placement_buffers
+{
+  std::vector<double> projected, distance, arc_length;
+};
+
 // The parameters along `base`'s axis (arc lengths `t`) of the sections of `other`. A
 // section that the base's axis passes through (nearer than its profile's reach) takes
 // the parameter of its projection; one that it does not follows its neighbour on the way
 // out from the section nearest the base, at its own arc length from it. Projecting every
 // section would not do: past an end of a strongly bent base (a helix, a handle), the
 // nearest point of the base's axis can be on another turn, and the sections of the two
-// cylinders would then interleave out of order.
+// cylinders would then interleave out of order. Written into `placed`.
 template <class GeomTraits>
-std::vector<double> placed_parameters(const std::vector<Dense_section<GeomTraits>>& base,
-                                      const std::vector<double>& t,
-                                      const std::vector<Dense_section<GeomTraits>>& other)
+void placed_parameters_into(const std::vector<Dense_section<GeomTraits>>& base, const std::vector<double>& t,
+                            const std::vector<Dense_section<GeomTraits>>& other, Placement_buffers& buffers,
+                            std::vector<double>& placed)
 {
   const std::size_t n = other.size();
-  std::vector<double> projected(n), distance(n);
+  std::vector<double>& projected = buffers.projected;
+  std::vector<double>& distance = buffers.distance;
+  projected.resize(n);
+  distance.resize(n);
   for (std::size_t j = 0; j < n; ++j) projected[j] = axis_parameter(base, t, section_point(other[j]), distance[j]);
-  if (n < 2) return projected;
+  if (n < 2) {
+    placed.assign(projected.begin(), projected.end());
+    return;
+  }
   const std::size_t anchor = std::size_t(std::min_element(distance.begin(), distance.end()) - distance.begin());
   const double along = projected[std::min(anchor + 1, n - 1)] - projected[anchor == 0 ? 0 : anchor - 1];
   const double sense = along < 0. ? -1. : 1.;  // +1 when `other` runs the way `base` does
-  const std::vector<double> s = arc_parameters(other);
-  std::vector<double> placed(n);
+  arc_parameters_into(other, buffers.arc_length);
+  const std::vector<double>& s = buffers.arc_length;
+  placed.assign(n, 0.);
   placed[anchor] = projected[anchor];
   for (const int step : {-1, 1})  // backward from the anchor, then forward
     for (std::size_t j = anchor; step < 0 ? j > 0 : j + 1 < n;) {
@@ -109,7 +131,6 @@ std::vector<double> placed_parameters(const std::vector<Dense_section<GeomTraits
       const bool on_base = distance[j] <= profile_reach(other[j]);
       placed[j] = on_base ? projected[j] : placed[previous] + sense * (s[j] - s[previous]);
     }
-  return placed;
 }
 
 // The point at `s` in [0, 1] of the cubic Hermite curve from `p0` to `p1` with unit
@@ -172,6 +193,7 @@ std::vector<Dense_section<GeomTraits>> sections_in_gap(const Slicer& slicer, con
 {
   std::vector<Dense_section<GeomTraits>> cut;
   const std::size_t count = std::min<std::size_t>(std::size_t(ends.length / spacing), 64);
+  cut.reserve(count > 1 ? count - 1 : 0);
   for (std::size_t k = 1; k < count; ++k) {
     const double s = double(k) / double(count);
     Dense_section<GeomTraits> section;
@@ -220,19 +242,65 @@ void orient_along_axis(std::vector<Dense_section<GeomTraits>>& sections)
       [&](std::size_t i) { sections[i].section.axis_direction = -sections[i].section.axis_direction; });
 }
 
+template <class GeomTraits>
+class Merged_sections;
+
+// What a merge trial is assembled in (see Merged_sections): its buffers, the sections cut
+// in gaps the cache does not keep and the profiles whose normal it turns, reused from one
+// trial to the next, so that a merger that keeps one per thread allocates nothing here
+// once it has grown to the largest trial. One trial at a time uses it.
+template <class GeomTraits>
+class Merge_workspace
+{
+  friend class Merged_sections<GeomTraits>;
+  using Section = Dense_section<GeomTraits>;
+  using Sections = std::vector<Section>;
+
+  struct Placed
+  {
+    double t;
+    std::size_t rank;  // its place before sorting, which breaks ties in t
+    const Section* section;
+  };
+  struct Entry
+  {
+    const Section* source;                     // its faces, and its profile unless turned
+    const Cross_section<GeomTraits>* section;  // the profile with its normal as measured
+  };
+
+  // the next slot of `slots`, which keeps its storage: deques, so that the slots in use
+  // stay where they are
+  template <class T>
+  static T& next(std::deque<T>& slots, std::size_t& used)
+  {
+    if (used == slots.size()) slots.emplace_back();
+    return slots[used++];
+  }
+
+  std::vector<double> base_t, other_t;
+  Placement_buffers placement;
+  std::vector<Placed> placed;
+  std::vector<Entry> order;
+  std::deque<Sections> cut;  // gaps cut for the trial alone; the first `cut_used` in use
+  std::size_t cut_used = 0;
+  std::deque<Cross_section<GeomTraits>> turned;  // profiles with their normal turned
+  std::size_t turned_used = 0;
+};
+
 // The sections of a merge trial, `a`'s and `b`'s in one order along the axis with the
 // sections of the gaps between them, referred to rather than copied: a trial that stops
 // at its bound would copy every profile point of both halves for nothing. Only a merge
-// that is made copies them (see materialized). What it refers to (the halves, and the
-// gaps the cache keeps) must outlive it; it owns the sections cut in gaps the cache does
-// not keep, and the profiles whose plane normal it turns (see turn_forward), in
-// deques, so that what it refers to stays where it is.
+// that is made copies them (see materialized). What it refers to (the halves, the gaps
+// the cache keeps, and its workspace, which holds the sections cut in gaps the cache does
+// not keep and the profiles whose plane normal it turns, see turn_forward) must outlive
+// it; a workspace serves one Merged_sections at a time.
 template <class GeomTraits>
 class Merged_sections
 {
 public:
   using Section = Dense_section<GeomTraits>;
   using Sections = std::vector<Section>;
+  using Workspace = Merge_workspace<GeomTraits>;
 
   // The longer of `a` and `b` is the base, each section of the other is placed by its
   // parameter along the base's axis (see placed_parameters), and gaps are filled along
@@ -243,70 +311,90 @@ public:
   // gap_sections() cuts them: either sections it keeps, or `scratch` filled with them
   // (see Gap_section_cache).
   template <class Gaps>
-  Merged_sections(const Sections& a, const Sections& b, Gaps&& gaps)
+  Merged_sections(const Sections& a, const Sections& b, Gaps&& gaps, Workspace& workspace) : w_(workspace)
   {
-    const Sections& base = a.size() >= b.size() ? a : b;
-    const Sections& other = a.size() >= b.size() ? b : a;
-    const std::vector<double> t = arc_parameters(base);
-    struct Placed { double t; const Section* section; };
-    std::vector<Placed> placed;
-    placed.reserve(base.size() + other.size());
-    for (std::size_t i = 0; i < base.size(); ++i) placed.push_back({t[i], &base[i]});
-    const std::vector<double> other_t = placed_parameters(base, t, other);
-    for (std::size_t j = 0; j < other.size(); ++j) placed.push_back({other_t[j], &other[j]});
-    std::stable_sort(placed.begin(), placed.end(), [](const Placed& x, const Placed& y) { return x.t < y.t; });
-    order_.reserve(placed.size());
-    for (std::size_t i = 0; i < placed.size(); ++i) {
-      if (i > 0) {
-        const Sections& between = gaps(*placed[i - 1].section, *placed[i].section, cut_.emplace_back());
-        for (const Section& g : between) order_.push_back({&g, &g.section});
-      }
-      order_.push_back({placed[i].section, &placed[i].section->section});
-    }
-    turn_forward();
+    assemble(a, b, gaps);
   }
 
-  std::size_t size() const { return order_.size(); }
+  // as above, in a workspace of its own
+  template <class Gaps>
+  Merged_sections(const Sections& a, const Sections& b, Gaps&& gaps)
+    : own_(std::make_unique<Workspace>()), w_(*own_)
+  {
+    assemble(a, b, gaps);
+  }
+
+  Merged_sections(const Merged_sections&) = delete;
+  Merged_sections& operator=(const Merged_sections&) = delete;
+
+  std::size_t size() const { return w_.order.size(); }
 
   // the cross-sections in order, a view for the measure
   auto cross_sections() const
   {
     return boost::adaptors::transform(
-        order_, [](const Entry& e) -> const Cross_section<GeomTraits>& { return *e.section; });
+        w_.order, [](const Entry& e) -> const Cross_section<GeomTraits>& { return *e.section; });
   }
 
   // the sections in order, copied
   Sections materialized() const
   {
     Sections sections;
-    sections.reserve(order_.size());
-    for (const Entry& e : order_) sections.push_back(Section{*e.section, e.source->faces});
+    sections.reserve(w_.order.size());
+    for (const Entry& e : w_.order) sections.push_back(Section{*e.section, e.source->faces});
     return sections;
   }
 
 private:
-  struct Entry
+  using Entry = typename Workspace::Entry;
+
+  template <class Gaps>
+  void assemble(const Sections& a, const Sections& b, Gaps& gaps)
   {
-    const Section* source;                     // its faces, and its profile unless turned
-    const Cross_section<GeomTraits>* section;  // the profile with its normal as measured
-  };
+    w_.cut_used = 0;
+    w_.turned_used = 0;
+    const Sections& base = a.size() >= b.size() ? a : b;
+    const Sections& other = a.size() >= b.size() ? b : a;
+    arc_parameters_into(base, w_.base_t);
+    auto& placed = w_.placed;
+    placed.clear();
+    for (std::size_t i = 0; i < base.size(); ++i) placed.push_back({w_.base_t[i], placed.size(), &base[i]});
+    placed_parameters_into(base, w_.base_t, other, w_.placement, w_.other_t);
+    for (std::size_t j = 0; j < other.size(); ++j) placed.push_back({w_.other_t[j], placed.size(), &other[j]});
+    // the order of a stable sort by t, without the buffer std::stable_sort allocates
+    using Placed = typename Workspace::Placed;
+    std::sort(placed.begin(), placed.end(),
+              [](const Placed& x, const Placed& y) { return x.t < y.t || (!(y.t < x.t) && x.rank < y.rank); });
+    w_.order.clear();
+    for (std::size_t i = 0; i < placed.size(); ++i) {
+      if (i > 0) {
+        Sections& scratch = Workspace::next(w_.cut, w_.cut_used);
+        scratch.clear();
+        const Sections& between = gaps(*placed[i - 1].section, *placed[i].section, scratch);
+        for (const Section& g : between) w_.order.push_back({&g, &g.section});
+      }
+      w_.order.push_back({placed[i].section, &placed[i].section->section});
+    }
+    turn_forward();
+  }
 
   // orient_directions() of the sections in order, turning copies, not the originals
   void turn_forward()
   {
+    auto& order = w_.order;
     orient_directions(
-        order_.size(), [&](std::size_t i) { return to_array(order_[i].section->axis_point); },
-        [&](std::size_t i) { return to_array(order_[i].section->axis_direction); },
+        order.size(), [&](std::size_t i) { return to_array(order[i].section->axis_point); },
+        [&](std::size_t i) { return to_array(order[i].section->axis_direction); },
         [&](std::size_t i) {
-          Cross_section<GeomTraits>& turned = turned_.emplace_back(*order_[i].section);
+          Cross_section<GeomTraits>& turned = Workspace::next(w_.turned, w_.turned_used);
+          turned = *order[i].section;
           turned.axis_direction = -turned.axis_direction;
-          order_[i].section = &turned;
+          order[i].section = &turned;
         });
   }
 
-  std::vector<Entry> order_;
-  std::deque<Sections> cut_;                       // gaps cut for this trial alone
-  std::deque<Cross_section<GeomTraits>> turned_;   // profiles with their normal turned
+  std::unique_ptr<Workspace> own_;
+  Workspace& w_;
 };
 
 // Keeps sections at least `spacing` apart along the axis, the two ends included, and at
