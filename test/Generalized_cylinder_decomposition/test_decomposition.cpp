@@ -46,26 +46,23 @@
 namespace {
 thread_local std::size_t allocations_of_this_thread = 0;
 
-void* counted_allocation(std::size_t size)
+void* counted_malloc(std::size_t size) noexcept
 {
   ++allocations_of_this_thread;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  return std::malloc(size == 0 ? 1 : size);
+}
+
+void* counted_allocation(std::size_t size)
+{
+  if (void* p = counted_malloc(size)) return p;
   throw std::bad_alloc();
 }
 }  // namespace
 
 void* operator new(std::size_t size) { return counted_allocation(size); }
 void* operator new[](std::size_t size) { return counted_allocation(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept
-{
-  ++allocations_of_this_thread;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept
-{
-  ++allocations_of_this_thread;
-  return std::malloc(size == 0 ? 1 : size);
-}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_malloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_malloc(size); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
@@ -782,8 +779,9 @@ TEST(Merged_sections, OneOrderAlongTheAxisAndTheHalvesUntouched)
   for (double z : {0.20, 0.22, 0.24, 0.26}) lower.push_back(cut(z, 1.));
   for (double z : {0.80, 0.78, 0.76, 0.74}) upper.push_back(cut(z, -1.));  // runs down
   GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> keeping(slicer, spacing), no_room(slicer, spacing, 0);
-  const GI::Merged_sections<Kernel> kept_gap(lower, upper, keeping);
-  const GI::Merged_sections<Kernel> own_gap(lower, upper, no_room);
+  GI::Merge_workspace<Kernel> kept_workspace, own_workspace;
+  const GI::Merged_sections<Kernel> kept_gap(lower, upper, keeping, kept_workspace);
+  const GI::Merged_sections<Kernel> own_gap(lower, upper, no_room, own_workspace);
   EXPECT_EQ(keeping.size(), 1u);
   EXPECT_EQ(no_room.size(), 0u);
   const std::size_t gap = GI::gap_sections(slicer, lower.back(), upper.back(), spacing).size();

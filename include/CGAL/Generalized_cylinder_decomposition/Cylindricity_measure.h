@@ -16,6 +16,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <boost/range/adaptor/transformed.hpp>
+
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -132,7 +134,8 @@ public:
     check_normalization(normalization_length);
     Evaluation evaluation = evaluate_sections(sections, normalization_length);
     evaluation.sections.assign(sections.begin(), sections.end());
-    for (const Section& s : evaluation.sections) evaluation.axis.push_back(s.axis_point);
+    const auto axis = axis_points(sections);
+    evaluation.axis.assign(axis.begin(), axis.end());
     finish_straightness(evaluation, normalization_length);
     return evaluation;
   }
@@ -152,10 +155,7 @@ public:
   Evaluation operator()(const SectionRange& sections, double normalization_length, double bound) const
   {
     check_normalization(normalization_length);
-    // the axis in a buffer of the thread: a stopped trial allocates nothing for it
-    thread_local std::vector<Point_3> axis;
-    axis.clear();
-    for (const Section& s : sections) axis.push_back(s.axis_point);
+    const auto axis = axis_points(sections);
     // Es first, once: it decides whether Ev is measured at all, then completes the total
     const Axis_straightness es = axis_straightness(axis, normalization_length);
     Evaluation evaluation;
@@ -163,8 +163,7 @@ public:
       evaluation = evaluate_sections(sections, normalization_length,
                                      [&](double ev) { return es.value + profile_weight_ * ev >= bound; });
     if (!evaluation.is_valid) {
-      evaluation.straightness = es.value;
-      evaluation.cylindricity = std::numeric_limits<double>::infinity();
+      set_total(evaluation, es.value);
       return evaluation;
     }
     evaluation.sections.assign(sections.begin(), sections.end());
@@ -242,6 +241,13 @@ private:
     return evaluation;
   }
 
+  // the axis points of `sections`, a view
+  template <class SectionRange>
+  static auto axis_points(const SectionRange& sections)
+  {
+    return boost::adaptors::transform(sections, [](const Section& s) -> const Point_3& { return s.axis_point; });
+  }
+
   // Es of `axis` and its control points, in buffers of the thread, valid until its next
   // measure: the merge trials measure Es with no allocation.
   struct Axis_straightness
@@ -267,11 +273,17 @@ private:
     set_straightness(evaluation, axis_straightness(evaluation.axis, normalization_length));
   }
 
-  // Es of the evaluation's axis, and the total
+  // Es of the evaluation's axis with its control points, and the total
   void set_straightness(Evaluation& evaluation, const Axis_straightness& es) const
   {
-    evaluation.straightness = es.value;
     evaluation.axis_control_points = es.control_points;
+    set_total(evaluation, es.value);
+  }
+
+  // Es and the total
+  void set_total(Evaluation& evaluation, double straightness) const
+  {
+    evaluation.straightness = straightness;
     evaluation.cylindricity = evaluation.is_valid
                                   ? evaluation.straightness + profile_weight_ * evaluation.profile_variation
                                   : std::numeric_limits<double>::infinity();

@@ -24,7 +24,6 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
-#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -316,14 +315,6 @@ public:
     assemble(a, b, gaps);
   }
 
-  // as above, in a workspace of its own
-  template <class Gaps>
-  Merged_sections(const Sections& a, const Sections& b, Gaps&& gaps)
-    : own_(std::make_unique<Workspace>()), w_(*own_)
-  {
-    assemble(a, b, gaps);
-  }
-
   Merged_sections(const Merged_sections&) = delete;
   Merged_sections& operator=(const Merged_sections&) = delete;
 
@@ -393,7 +384,6 @@ private:
         });
   }
 
-  std::unique_ptr<Workspace> own_;
   Workspace& w_;
 };
 
