@@ -1,16 +1,20 @@
 // Profiles per second, on tubes of 10K and 200K faces whose profiles have the same
-// length (64 segments), beside CGAL's Polygon_mesh_slicer on the same planes.
+// length (64 segments), beside CGAL's Polygon_mesh_slicer on the same planes; and rays
+// per second for the first hit that starts a profile around an axis point, beside the
+// AABB tree's own first_intersection on the same rays.
 //
 //   ./build/benchmark/benchmark_profile_slicer
 
 #include "Synthetic_shapes.h"
 
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/first_ray_hit.h>
 
 #include <CGAL/Polygon_mesh_slicer.h>
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 #include <vector>
@@ -116,10 +120,57 @@ void cgal_polygon_mesh_slicer(benchmark::State& state)
   });
 }
 
+// Rays from the axis in the planes of query_planes(), eight per plane as profile_around
+// casts them, out to the tube's wall.
+std::vector<Kernel::Ray_3> query_rays()
+{
+  std::vector<Kernel::Ray_3> rays;
+  for (const Plane_3& plane : query_planes())
+    for (int k = 0; k < 8; ++k) {
+      const double angle = 2. * 3.14159265358979323846 * (k + 0.1) / 8.;
+      rays.emplace_back(plane.projection(Point_3(0, 0, 0.5)), Kernel::Vector_3(std::cos(angle), std::sin(angle), 0.));
+    }
+  return rays;
+}
+
+// Runs `hit(k)`, which returns whether the k-th ray hits, over and over.
+template <class Hit>
+void run_rays(benchmark::State& state, const Mesh& mesh, std::size_t rays, Hit hit)
+{
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) hits += hit(i++ % rays);
+  state.counters["faces"] = double(mesh.number_of_faces());
+  state.counters["rays_per_second"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["hit_share"] = double(hits) / double(state.iterations());
+}
+
+void first_ray_hit(benchmark::State& state)
+{
+  const Mesh& mesh = tube(std::size_t(state.range(0)));
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  const std::vector<Kernel::Ray_3> rays = query_rays();
+  run_rays(state, mesh, rays.size(), [&](std::size_t k) {
+    return bool(GCD::internal::first_ray_hit(slicer.aabb_tree(), rays[k], slicer.face_index_map()));
+  });
+}
+
+// The peer: the AABB tree's first_intersection, whose queue of nodes is a heap made for
+// each ray.
+void cgal_first_intersection(benchmark::State& state)
+{
+  const Mesh& mesh = tube(std::size_t(state.range(0)));
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  const std::vector<Kernel::Ray_3> rays = query_rays();
+  run_rays(state, mesh, rays.size(),
+           [&](std::size_t k) { return bool(slicer.aabb_tree().first_intersection(rays[k])); });
+}
+
 BENCHMARK(profile_around)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(profile_through)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(profile_through_known_face)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(cgal_polygon_mesh_slicer)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(first_ray_hit)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(cgal_first_intersection)->Arg(10000)->Arg(200000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

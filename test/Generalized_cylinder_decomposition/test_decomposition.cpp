@@ -805,21 +805,16 @@ TEST(Merged_sections, OneOrderAlongTheAxisAndTheHalvesUntouched)
   for (const Section& s : upper) EXPECT_LT(s.section.axis_direction.z(), 0.);
 }
 
-// A merge trial that stops at its bound allocates nothing once the gap between its halves
-// is cut and kept and the thread's buffers have grown to it: the measure and the trial's
-// assembly work in buffers of the thread. The first trial cuts the gap (the cache keeps
-// its sections) and grows the buffers; the trials after it count no allocation, whether
-// the measure stops at Es or after Ev (the bound equal to the merge's whole cylindricity).
-TEST(Lazy_merging, AStoppedTrialAllocatesNothing)
+// Two halves of a vase's body, four sections each, with a gap between them, to merge.
+class Merge_trial : public ::testing::Test
 {
-  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::vase();
-  const GCD::Profile_slicer<Mesh> slicer(shape.mesh);
+protected:
   using Section = GI::Dense_section<Kernel>;
   using Measure = GCD::Cylindricity_measure<Kernel>;
   using Cylinder = GI::Measured_cylinder<Kernel, Measure::Evaluation>;
-  const Measure measure;
-  const double spacing = 0.02;
-  const auto half = [&](std::initializer_list<double> heights) {
+
+  Cylinder half(std::initializer_list<double> heights) const
+  {
     Cylinder c;
     for (double z : heights) {
       Section s;
@@ -829,8 +824,22 @@ TEST(Lazy_merging, AStoppedTrialAllocatesNothing)
     }
     c.evaluation = GI::kept_evaluation(GI::measure_sections(measure, c.sections, 1.));
     return c;
-  };
+  }
+
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::vase();
+  const GCD::Profile_slicer<Mesh> slicer{shape.mesh};
+  const Measure measure;
+  const double spacing = 0.02;
   const Cylinder lower = half({0.15, 0.17, 0.19, 0.21}), upper = half({0.55, 0.57, 0.59, 0.61});
+};
+
+// A merge trial that stops at its bound allocates nothing once the gap between its halves
+// is cut and kept and the thread's buffers have grown to it: the measure and the trial's
+// assembly work in buffers of the thread. The first trial cuts the gap (the cache keeps
+// its sections) and grows the buffers; the trials after it count no allocation, whether
+// the measure stops at Es or after Ev (the bound equal to the merge's whole cylindricity).
+TEST_F(Merge_trial, AStoppedTrialAllocatesNothing)
+{
   ASSERT_TRUE(lower.evaluation.is_valid && upper.evaluation.is_valid);
   GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> gaps(slicer, spacing);
   const Cylinder whole = GI::merged_cylinder(gaps, measure, lower, upper, 1.);
@@ -846,4 +855,23 @@ TEST(Lazy_merging, AStoppedTrialAllocatesNothing)
     EXPECT_FALSE(stopped.evaluation.is_valid) << bound;
     EXPECT_EQ(allocations, 0u) << bound;
   }
+}
+
+// A trial that cuts its gap, which the cache has no room to keep, allocates what the cut
+// sections hold and nothing else once the thread's buffers have grown: the list of the
+// sections, and each section's points and faces. The rays that find where a profile
+// starts, the walks and the profiles walked and dropped work in buffers of the thread.
+TEST_F(Merge_trial, CuttingAGapAllocatesOnlyTheSectionsCut)
+{
+  ASSERT_TRUE(lower.evaluation.is_valid && upper.evaluation.is_valid);
+  const std::size_t gap = GI::gap_sections(slicer, lower.sections.back(), upper.sections.front(), spacing).size();
+  ASSERT_GT(gap, 10u);
+  GI::Gap_section_cache<GCD::Profile_slicer<Mesh>, Kernel> no_room(slicer, spacing, 0);
+  const double bound = 0.;  // the measure stops at once: it allocates nothing (above)
+  GI::merged_cylinder(no_room, measure, lower, upper, 1., bound);  // grows the buffers
+  const std::size_t before = allocations_of_this_thread;
+  GI::merged_cylinder(no_room, measure, lower, upper, 1., bound);
+  const std::size_t allocations = allocations_of_this_thread - before;
+  EXPECT_EQ(no_room.size(), 0u);
+  EXPECT_EQ(allocations, 1 + 2 * gap);
 }

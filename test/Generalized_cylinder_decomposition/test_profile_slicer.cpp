@@ -4,8 +4,10 @@
 
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/Plane_section_walker.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/first_ray_hit.h>
 
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Random.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
@@ -267,6 +269,61 @@ TEST(Profile_slicer, SameQueryGivesTheSameProfile)
   ASSERT_TRUE(first && second);
   EXPECT_EQ(first->points, second->points);
   EXPECT_EQ(first->faces, second->faces);
+}
+
+// The first hit of a ray, found without a queue, is CGAL's first_intersection: the same
+// distance along the ray on every ray, and the same face but where two faces are hit at
+// that distance (then the one of the smaller index). Rays are cast from inside the shape
+// in random directions, and through vertices, where several faces are hit at once.
+TEST(Profile_slicer, FirstRayHitIsTheNearestIntersection)
+{
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::four_legged_animal();
+  const Slicer slicer(shape.mesh);
+  const Slicer::AABB_tree& tree = slicer.aabb_tree();
+  using Ray_3 = Kernel::Ray_3;
+  using Vector_3 = Kernel::Vector_3;
+  // the parameter along the ray of a hit's point (of a segment's nearer end), computed
+  // from the largest coordinate of the direction, as first_intersection orders them
+  const auto parameter = [](const Ray_3& ray, const auto& hit) {
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::abs(ray.to_vector()[i]) > std::abs(ray.to_vector()[axis])) axis = i;
+    const auto along = [&](const Point_3& p) { return (p[axis] - ray.source()[axis]) / ray.to_vector()[axis]; };
+    if (const Point_3* p = boost::get<Point_3>(&hit.first)) return along(*p);
+    const Kernel::Segment_3& s = boost::get<Kernel::Segment_3>(hit.first);
+    return std::min(along(s.source()), along(s.target()));
+  };
+  std::vector<Ray_3> rays;
+  CGAL::Random random(7);
+  const Point_3 inside(0., 0., 0.);
+  for (int i = 0; i < 500; ++i)
+    rays.emplace_back(inside, Vector_3(random.get_double(-1, 1), random.get_double(-1, 1), random.get_double(-1, 1)));
+  std::size_t k = 0;
+  for (auto v : vertices(shape.mesh))
+    if (k++ % 7 == 0) rays.emplace_back(inside, shape.mesh.point(v));
+  std::size_t hits = 0, ties = 0, nearer = 0;
+  for (const Ray_3& ray : rays) {
+    const auto expected = tree.first_intersection(ray);
+    const auto found = GCD::internal::first_ray_hit(tree, ray, slicer.face_index_map());
+    ASSERT_EQ(bool(expected), bool(found));
+    if (!found) continue;
+    ++hits;
+    const double t = parameter(ray, *found), t_expected = parameter(ray, *expected);
+    EXPECT_LE(t, t_expected);
+    if (found->second == expected->second) continue;
+    // another face, hit as near up to rounding: at the very same parameter, ours has the
+    // smaller index; nearer by a hair, it is one CGAL's rounded box entries skipped
+    EXPECT_LE(t_expected - t, 1e-12 * std::abs(t));
+    if (t == t_expected) {
+      ++ties;
+      EXPECT_LT(get(slicer.face_index_map(), found->second), get(slicer.face_index_map(), expected->second));
+    } else {
+      ++nearer;
+    }
+  }
+  EXPECT_GT(hits, rays.size() / 2);
+  std::cout << hits << " hits; another face than CGAL's at the same parameter " << ties << ", a hair nearer "
+            << nearer << "\n";
 }
 
 TEST(Profile_slicer, EveryProfileOfJunctionsIsWellFormed)

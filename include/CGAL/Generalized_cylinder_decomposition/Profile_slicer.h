@@ -10,6 +10,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/Profile.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/AABB_tree_types.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/Plane_section_walker.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/first_ray_hit.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
 #include <CGAL/Bbox_3.h>
@@ -19,6 +20,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/variant/get.hpp>
 
 #include <algorithm>
@@ -223,39 +225,61 @@ public:
   std::optional<Profile> profile_around(const Plane_3& plane, const Point_3& axis_point,
                                         bool* encloses = nullptr) const
   {
+    thread_local Profile found;
+    if (!profile_around(plane, axis_point, found, encloses)) return std::nullopt;
+    return Profile(found);  // a copy holds no more storage than its points take
+  }
+
+  /*!
+  the profile that `profile_around(plane, axis_point, encloses)` returns, written to
+  `profile`, whose storage is reused: for callers that cut many profiles and keep few,
+  which then allocate nothing once `profile` has grown to the largest. Returns whether
+  there is a profile; when there is none, `profile` is left in an unspecified state.
+  */
+  bool profile_around(const Plane_3& plane, const Point_3& axis_point, Profile& profile,
+                      bool* encloses = nullptr) const
+  {
     if (encloses) *encloses = false;
-    if (tree_.empty()) return std::nullopt;
+    if (tree_.empty()) return false;
     const Point_3 center = gt_.construct_projected_point_3_object()(plane, axis_point);
     const internal::Plane_frame frame(internal::to_array(plane.orthogonal_vector()));
     const internal::Vec3 c = internal::to_array(center);
+    const Walker walker = make_walker(plane);
 
     constexpr int directions = 8;
-    std::optional<Profile> nearest;
+    bool found = false;
     double nearest_distance = std::numeric_limits<double>::infinity();
     bool nearest_encloses = false;
-    std::vector<std::size_t> faces_seen;  // sorted: a few profiles, searched by every ray after them
+    // The profiles walked and not kept, and the faces they cross (sorted: a few profiles,
+    // searched by every ray after them), in buffers of the thread.
+    thread_local Profile candidate;
+    thread_local std::vector<std::size_t> faces_seen;
+    faces_seen.clear();
     for (int k = 0; k < directions; ++k) {
       const double angle = 2. * 3.14159265358979323846 * k / directions;
       const internal::Vec3 d = internal::add(internal::scale(frame.u, std::cos(angle)),
                                              internal::scale(frame.v, std::sin(angle)));
-      const auto hit = tree_.first_intersection(typename Geom_traits::Ray_3(
-          center, Vector_3(ray_length_ * d[0], ray_length_ * d[1], ray_length_ * d[2])));
+      const typename Geom_traits::Ray_3 ray(center,
+                                            Vector_3(ray_length_ * d[0], ray_length_ * d[1], ray_length_ * d[2]));
+      const auto hit = internal::first_ray_hit(tree_, ray, face_index_);
       if (!hit) continue;
       const Point_3* hit_point = boost::get<Point_3>(&hit->first);
       const Point_3 start = hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hit->first).source();
       if (std::binary_search(faces_seen.begin(), faces_seen.end(), get(face_index_, hit->second))) continue;
-      std::optional<Profile> profile = profile_from(plane, start, hit->second);
-      if (!profile) continue;
+      const std::optional<Segment> first = start_segment(walker, plane, start, hit->second);
+      if (!first) continue;
+      walker.walk(*first, candidate);
       const double distance = internal::norm(internal::sub(internal::to_array(start), c));
-      const bool around = profile->closed && internal::winding_number(*profile, frame, c) != 0;
+      const bool around = candidate.closed && internal::winding_number(candidate, frame, c) != 0;
       if (!around) {  // an enclosing profile ends the search, and no ray looks at its faces
-        for (face_descriptor f : profile->faces) faces_seen.push_back(get(face_index_, f));
+        for (face_descriptor f : candidate.faces) faces_seen.push_back(get(face_index_, f));
         std::sort(faces_seen.begin(), faces_seen.end());
       }
       const bool better = (around && !nearest_encloses) ||
                           (around == nearest_encloses && distance < nearest_distance);
       if (better) {
-        nearest = std::move(profile);
+        std::swap(profile, candidate);
+        found = true;
         nearest_distance = distance;
         nearest_encloses = around;
       }
@@ -264,7 +288,7 @@ public:
       if (around) break;
     }
     if (encloses) *encloses = nearest_encloses;
-    return nearest;
+    return found;
   }
   /// @}
 
@@ -318,9 +342,12 @@ private:
   }
 
   // The segments that lie in face f: its own crossing, and its edges on the plane.
-  std::vector<Segment> segments_of_face(const Walker& walker, face_descriptor f) const
+  // At most four: a face's crossing and its three edges; kept on the stack.
+  using Face_segments = boost::container::small_vector<Segment, 4>;
+
+  Face_segments segments_of_face(const Walker& walker, face_descriptor f) const
   {
-    std::vector<Segment> segments;
+    Face_segments segments;
     if (std::optional<Segment> s = walker.face_segment(f)) segments.push_back(*s);
     for (auto h : halfedges_around_face(halfedge(f, tm_), tm_))
       if (std::optional<Segment> s = walker.edge_segment(edge(h, tm_))) segments.push_back(*s);
@@ -341,31 +368,33 @@ private:
   std::optional<Segment> start_segment(const Walker& walker, const Plane_3& plane, const Point_3& point,
                                        face_descriptor hint) const
   {
-    std::optional<Segment> start = nearest_segment(walker, std::vector<face_descriptor>{hint}, point);
+    std::optional<Segment> start = nearest_segment(walker, &hint, &hint + 1, point);
     if (!start) {
-      std::vector<face_descriptor> near_faces;
+      // the faces around a triangle's vertices: a few dozen, on the stack
+      boost::container::small_vector<face_descriptor, 48> near_faces;
       for (auto h : halfedges_around_face(halfedge(hint, tm_), tm_))
         for (face_descriptor f : faces_around_target(h, tm_))
           if (f != boost::graph_traits<TriangleMesh>::null_face()) near_faces.push_back(f);
-      start = nearest_segment(walker, near_faces, point);
+      start = nearest_segment(walker, near_faces.begin(), near_faces.end(), point);
     }
     if (!start) {
       std::vector<face_descriptor> crossed;
       tree_.all_intersected_primitives(plane, std::back_inserter(crossed));
-      start = nearest_segment(walker, crossed, point);
+      start = nearest_segment(walker, crossed.begin(), crossed.end(), point);
     }
     return start;
   }
 
-  std::optional<Segment> nearest_segment(const Walker& walker, const std::vector<face_descriptor>& candidates,
+  template <class FaceIterator>
+  std::optional<Segment> nearest_segment(const Walker& walker, FaceIterator first, FaceIterator last,
                                          const Point_3& point) const
   {
     std::optional<Segment> best;
     double best_distance = std::numeric_limits<double>::infinity();
     std::size_t best_id = 0;
     const internal::Vec3 p = internal::to_array(point);
-    for (face_descriptor f : candidates) {
-      for (const Segment& s : segments_of_face(walker, f)) {
+    for (; first != last; ++first) {
+      for (const Segment& s : segments_of_face(walker, *first)) {
         const double d = internal::squared_distance_to_segment(
             p, internal::to_array(walker.point(s.source)), internal::to_array(walker.point(s.target)));
         // Ties go to the smallest id, so that the start does not depend on the order.

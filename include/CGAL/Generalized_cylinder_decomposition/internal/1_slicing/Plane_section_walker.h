@@ -23,6 +23,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/enum.h>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
@@ -225,7 +226,8 @@ public:
   bool traverse(const Segment& start, Forward&& forward, Backward&& backward,
                 std::unordered_set<std::size_t>* visited = nullptr) const
   {
-    std::vector<std::size_t> from_vertices;
+    // a section passes few vertices on the plane: on the stack
+    boost::container::small_vector<std::size_t, 16> from_vertices;
     const auto seen_before = [&](const Segment& s) {
       if (visited && !visited->insert(id(s)).second) return true;
       if (!s.source.is_vertex() && !s.target.is_vertex()) return false;
@@ -252,15 +254,25 @@ public:
   // The profile of the section through `start` (see traverse()).
   Profile_type walk(const Segment& start, std::unordered_set<std::size_t>* visited = nullptr) const
   {
-    std::vector<Segment> forward_path, backward_path;
-    forward_path.reserve(256);
+    Profile_type profile;
+    walk(start, profile, visited);
+    return profile;
+  }
+
+  // The same, written to `profile`, whose storage is reused. The paths are followed in
+  // buffers of the thread, which nothing calls back from while they are in use.
+  void walk(const Segment& start, Profile_type& profile, std::unordered_set<std::size_t>* visited = nullptr) const
+  {
+    thread_local std::vector<Segment> forward_path, backward_path;
+    forward_path.clear();
+    backward_path.clear();
     const bool closed = traverse(
         start, [&](const Segment& s) { forward_path.push_back(s); },
         [&](const Segment& s) { backward_path.push_back(s); }, visited);
-    if (backward_path.empty()) return to_profile(forward_path, closed);  // closed, or open at `start`
+    if (backward_path.empty()) return to_profile(forward_path, closed, profile);  // closed, or open at `start`
     std::reverse(backward_path.begin(), backward_path.end());
     backward_path.insert(backward_path.end(), forward_path.begin(), forward_path.end());
-    return to_profile(backward_path, closed);
+    to_profile(backward_path, closed, profile);
   }
 
   double signed_value(const Point_3& p) const
@@ -311,7 +323,8 @@ private:
                                           ? (forward ? segment.along : opposite(segment.along, tm_))
                                           : halfedge_to(v, segment.face);
     // The faces and edges around v in rotation order: edge(h0), face(h0), edge(h1), ...
-    std::vector<std::pair<bool, halfedge_descriptor>> around;  // (is the face, halfedge)
+    // (is the face, halfedge), on the stack for all but the rare vertex of degree over 16
+    boost::container::small_vector<std::pair<bool, halfedge_descriptor>, 32> around;
     for (halfedge_descriptor h : halfedges_around_target(start, tm_)) {
       around.emplace_back(false, h);
       around.emplace_back(true, h);
@@ -372,11 +385,12 @@ private:
   // hair away from a vertex, two crossings may round to the same point), compacted in
   // place rather than copied: the writes stay behind the reads, and the first point, which
   // a closed path's last one is compared with, is kept aside.
-  Profile_type to_profile(const std::vector<Segment>& path, bool closed) const
+  void to_profile(const std::vector<Segment>& path, bool closed, Profile_type& profile) const
   {
-    Profile_type profile;
     profile.closed = closed;
     std::vector<Point_3>& points = profile.points;
+    points.clear();
+    profile.faces.clear();
     points.reserve(path.size() + 1);
     for (const Segment& s : path) points.push_back(point(s.source));
     if (!closed) points.push_back(point(path.back().target));
@@ -396,7 +410,6 @@ private:
       profile.closed = false;
       profile.faces.resize(profile.points.empty() ? 0 : profile.points.size() - 1);
     }
-    return profile;
   }
 
   const TriangleMesh& tm_;

@@ -99,6 +99,16 @@ std::optional<typename Slicer::Profile> enclosing_profile(const Slicer& slicer, 
   return profile;
 }
 
+// The same, written to `profile`, whose storage is reused; returns whether there is one.
+template <class Slicer>
+bool enclosing_profile(const Slicer& slicer, const typename Slicer::Point_3& point,
+                       const typename Slicer::Vector_3& normal, typename Slicer::Profile& profile)
+{
+  bool encloses = false;
+  if (!slicer.profile_around(typename Slicer::Plane_3(point, normal), point, profile, &encloses)) return false;
+  return !profile.closed || encloses;
+}
+
 template <class Slicer>
 std::optional<typename Slicer::Profile> enclosing_profile(const Slicer& slicer, const Vec3& point, const Vec3& normal)
 {

@@ -159,10 +159,12 @@ bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent,
   using Vector_3 = typename GeomTraits::Vector_3;
   const Point_3 point(p[0], p[1], p[2]);
   const Vector_3 normal(tangent[0], tangent[1], tangent[2]);
-  auto profile = enclosing_profile(slicer, point, normal);
-  if (!profile) return false;
-  out.faces = face_indices(profile->faces, slicer.face_index_map());
-  out.section = Cross_section<GeomTraits>{point, normal, std::move(profile->points), profile->closed};
+  // Cut in a buffer of the thread, then copied: what is kept holds no more storage than it
+  // takes, and the profiles walked and dropped on the way allocate nothing.
+  thread_local typename Slicer::Profile profile;
+  if (!enclosing_profile(slicer, point, normal, profile)) return false;
+  out.faces = face_indices(profile.faces, slicer.face_index_map());
+  out.section = Cross_section<GeomTraits>{point, normal, profile.points, profile.closed};
   center_on_profile(out);
   return true;
 }
