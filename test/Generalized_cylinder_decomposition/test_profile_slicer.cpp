@@ -271,10 +271,11 @@ TEST(Profile_slicer, SameQueryGivesTheSameProfile)
   EXPECT_EQ(first->faces, second->faces);
 }
 
-// The first hit of a ray, found without a queue, is CGAL's first_intersection: the same
-// distance along the ray on every ray, and the same face but where two faces are hit at
-// that distance (then the one of the smaller index). Rays are cast from inside the shape
-// in random directions, and through vertices, where several faces are hit at once.
+// The first hit of a ray, found without a queue, is as near as CGAL's first_intersection
+// on every ray, by the parameter both order hits by, and the same face but where another
+// is hit as near up to rounding: at the very same parameter, the one of the smaller
+// index; a hair nearer, one CGAL's rounded box entries skipped. Rays are cast from inside
+// the shape in random directions, and through vertices, where several faces are hit.
 TEST(Profile_slicer, FirstRayHitIsTheNearestIntersection)
 {
   const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::four_legged_animal();

@@ -115,7 +115,8 @@ private:
 };
 
 // The first intersection of `ray` with the faces of `tree`, as
-// `tree.first_intersection(ray)` gives it (ties broken by face index); none if it misses.
+// `tree.first_intersection(ray)` gives it up to rounding (ties broken by face index; see
+// the head of this file); none if it misses.
 template <class AABBTree, class FaceIndexMap>
 boost::optional<typename AABBTree::template Intersection_and_primitive_id<typename AABBTree::AABB_traits::Ray_3>::Type>
 first_ray_hit(const AABBTree& tree, const typename AABBTree::AABB_traits::Ray_3& ray, const FaceIndexMap& face_index)
