@@ -258,6 +258,74 @@ TEST(Approximation, OfAStraightTubeIsWithinATenthOfAPercent)
   EXPECT_LT(errors.mean_approximation_to_original, errors.hausdorff);
 }
 
+// The decomposition's axis of a blob-like part may run at a slant or across it; the
+// approximation sweeps the part along the axis that describes it best. Here the part is
+// a tube given an axis that zigzags along it at about 31 degrees (its planes cut tilted
+// ellipses that cross each other inside the tube), then one straight across it (its
+// planes cut the tube lengthwise).
+TEST(Approximation, SweepsAPartAlongItsOwnAxisWhateverAxisItIsGiven)
+{
+  const Mesh mesh = Synthetic_shapes::straight_tube().mesh;
+  std::vector<Point_3> zigzag;
+  for (int i = 0; i <= 10; ++i) zigzag.emplace_back(i % 2 == 0 ? 0.03 : -0.03, 0., 0.1 * i);
+  for (const auto& axis : {zigzag, std::vector<Point_3>{Point_3(-0.1, 0., 0.5), Point_3(0.1, 0., 0.5)}}) {
+    Cylinder gc;
+    gc.is_measured = true;
+    gc.axis = axis;
+    for (auto f : faces(mesh)) gc.faces.push_back(f);
+    Mesh approximation;
+    const auto counts = CGAL::approximate_shape(mesh, std::vector<Cylinder>{gc}, approximation,
+                                                CGAL::parameters::number_of_profiles(2).number_of_control_points(64));
+    EXPECT_EQ(counts.cylinders, 1u);
+    EXPECT_TRUE(CGAL::is_closed(approximation));
+    EXPECT_LT(CGAL::measure_approximation_errors(mesh, approximation, error_samples).hausdorff, 0.1)
+        << "given an axis of " << axis.size() << " points";
+  }
+}
+
+// Circles of radius 1 along z, every 0.1, as sections of a straight part.
+std::vector<GCD::internal::Section_points> straight_sections(std::size_t count)
+{
+  std::vector<GCD::internal::Section_points> sections;
+  for (std::size_t i = 0; i < count; ++i) {
+    GCD::internal::Section_points s{{0., 0., 0.1 * double(i)}, {0., 0., 1.}, {}, true};
+    for (int k = 0; k < 32; ++k) {
+      const double angle = 2. * CGAL_PI * k / 32.;
+      s.points.push_back({std::cos(angle), std::sin(angle), 0.1 * double(i)});
+    }
+    sections.push_back(std::move(s));
+  }
+  return sections;
+}
+
+// The section turned by `angle` about the x axis through its axis point.
+GCD::internal::Section_points tilted(GCD::internal::Section_points s, double angle)
+{
+  const auto turn = [&](const GCD::internal::Vec3& v) {
+    return GCD::internal::Vec3{v[0], std::cos(angle) * v[1] - std::sin(angle) * v[2],
+                               std::sin(angle) * v[1] + std::cos(angle) * v[2]};
+  };
+  for (auto& p : s.points) p = GCD::internal::add(s.axis_point, turn(GCD::internal::sub(p, s.axis_point)));
+  s.axis_direction = turn(s.axis_direction);
+  return s;
+}
+
+TEST(Approximation, SweepsOnlyThroughSectionsWhosePlanesDoNotCrossInsideThem)
+{
+  // parallel sections are all kept
+  EXPECT_EQ(GCD::internal::non_crossing_sections(straight_sections(10)).size(), 10u);
+  // a section turned by 30 degrees crosses its neighbours 0.1 away within radius 1
+  std::vector<GCD::internal::Section_points> sections = straight_sections(10);
+  sections[4] = tilted(sections[4], CGAL_PI / 6.);
+  const auto kept = GCD::internal::non_crossing_sections(sections);
+  ASSERT_EQ(kept.size(), 9u);
+  for (const auto& s : kept) EXPECT_NE(s.axis_point[2], sections[4].axis_point[2]);
+  // where the axis turns more sharply than the profile is wide, the turned end is dropped
+  sections = straight_sections(10);
+  for (std::size_t i = 7; i < 10; ++i) sections[i] = tilted(sections[i], 0.3 * double(i - 6));
+  EXPECT_EQ(GCD::internal::non_crossing_sections(sections).size(), 7u);
+}
+
 // A figure of quality, left to the optimized build: the sanitizers' build runs the same
 // code (approximate_shape, measure_approximation_errors) in the tests around it, and this
 // one alone took 76 s there.

@@ -9,12 +9,13 @@
 // The surface of one part of the approximation: at every dense section along the axis, a
 // ring interpolated linearly between the two chosen profile curves around it, matched with
 // the best cyclic offset (the interpolation the measure assumes), placed in that section's
-// frame about its axis point; consecutive rings are joined by triangles. The first and
-// last rings are repeated where the part's own faces end along the axis, so that a part
-// keeps its length. A closed part is closed there by a fan where that end is on the
-// surface (a capped or rounded end); an end inside the shape, where the part meets
-// another, is left open: a fan there would lie across the other part, far from any
-// surface.
+// frame about its axis point; consecutive rings are joined by triangles. A part keeps its
+// length: where its end is on the surface (a capped or rounded end), a closed part's end
+// ring is carried on to where its own faces end along the axis, narrowed as the part
+// narrows there, and closed by a fan, so that a flat end is closed flat and a rounded one
+// rounded; an end inside the shape, where the part meets another, has its end ring
+// repeated where the part's faces end and is left open: a fan there would lie across the
+// other part, far from any surface.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/profile_selection.h>
@@ -22,6 +23,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -34,20 +36,28 @@ struct Triangle_soup
   std::vector<std::array<std::size_t, 3>> triangles;
 };
 
+// The curve placed about the axis point of section `section` of `part`, starting at its
+// sample `shift`.
+inline std::vector<Vec3> placed_ring(const Sliced_part& part, const Rectified_curve& curve, std::size_t section,
+                                     std::size_t shift)
+{
+  std::vector<Vec3> ring;
+  const std::size_t n = curve.samples.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vec2& q = curve.samples[(j + shift) % n];
+    ring.push_back(
+        add(part.axis_points[section], add(scale(part.frames[section].u, q[0]), scale(part.frames[section].v, q[1]))));
+  }
+  return ring;
+}
+
 // The rings of a part: `simplified[k]` is the curve of chosen profile `part.chosen[k]`.
 inline std::vector<std::vector<Vec3>> interpolated_rings(const Sliced_part& part,
                                                          const std::vector<Rectified_curve>& simplified)
 {
   std::vector<std::vector<Vec3>> rings;
   const auto place = [&](const Rectified_curve& curve, std::size_t section, std::size_t shift) {
-    std::vector<Vec3> ring;
-    const std::size_t n = curve.samples.size();
-    for (std::size_t j = 0; j < n; ++j) {
-      const Vec2& q = curve.samples[(j + shift) % n];
-      ring.push_back(add(part.axis_points[section],
-                         add(scale(part.frames[section].u, q[0]), scale(part.frames[section].v, q[1]))));
-    }
-    rings.push_back(std::move(ring));
+    rings.push_back(placed_ring(part, curve, section, shift));
   };
   if (part.chosen.size() == 1) {
     place(simplified[0], part.chosen[0], 0);
@@ -74,6 +84,17 @@ inline std::vector<Vec3> moved_ring(const std::vector<Vec3>& ring, const Vec3& d
   return moved;
 }
 
+// The ring moved by `distance` along `direction` and scaled by `width` about `centre`
+// moved with it.
+inline std::vector<Vec3> narrowed_ring(const std::vector<Vec3>& ring, const Vec3& centre, const Vec3& direction,
+                                       double distance, double width)
+{
+  std::vector<Vec3> narrowed;
+  const Vec3 moved_centre = add(centre, scale(direction, distance));
+  for (const Vec3& p : ring) narrowed.push_back(add(moved_centre, scale(sub(p, centre), width)));
+  return narrowed;
+}
+
 inline Vec3 ring_centre(const std::vector<Vec3>& ring)
 {
   Vec3 sum{0., 0., 0.};
@@ -82,10 +103,10 @@ inline Vec3 ring_centre(const std::vector<Vec3>& ring)
 }
 
 // Adds the triangles between consecutive rings, counterclockwise rings giving outward
-// triangles, and the fans asked for (`fans[0]` at the first ring, `fans[1]` at the last)
-// that close a closed part.
+// triangles, and, for a closed part, the fans from the end rings to the apexes given
+// (`apexes[0]` at the first ring, `apexes[1]` at the last) that close its capped ends.
 inline void add_swept_surface(Triangle_soup& soup, const std::vector<std::vector<Vec3>>& rings, bool closed,
-                              std::array<bool, 2> fans)
+                              const std::array<std::optional<Vec3>, 2>& apexes)
 {
   const std::size_t base = soup.points.size();
   const std::size_t n = rings.front().size();
@@ -99,16 +120,16 @@ inline void add_swept_surface(Triangle_soup& soup, const std::vector<std::vector
       soup.triangles.push_back({a, d, c});
     }
   if (!closed) return;
-  if (fans[0]) {
-    const std::size_t centre = soup.points.size();
-    soup.points.push_back(ring_centre(rings.front()));
-    for (std::size_t j = 0; j < n; ++j) soup.triangles.push_back({centre, base + (j + 1) % n, base + j});
+  if (apexes[0]) {
+    const std::size_t apex = soup.points.size();
+    soup.points.push_back(*apexes[0]);
+    for (std::size_t j = 0; j < n; ++j) soup.triangles.push_back({apex, base + (j + 1) % n, base + j});
   }
-  if (fans[1]) {
-    const std::size_t centre = soup.points.size();
-    soup.points.push_back(ring_centre(rings.back()));
+  if (apexes[1]) {
+    const std::size_t apex = soup.points.size();
+    soup.points.push_back(*apexes[1]);
     const std::size_t last = base + (rings.size() - 1) * n;
-    for (std::size_t j = 0; j < n; ++j) soup.triangles.push_back({centre, last + j, last + (j + 1) % n});
+    for (std::size_t j = 0; j < n; ++j) soup.triangles.push_back({apex, last + j, last + (j + 1) % n});
   }
 }
 

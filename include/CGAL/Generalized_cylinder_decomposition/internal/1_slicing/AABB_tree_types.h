@@ -15,9 +15,13 @@
 
 #if CGAL_VERSION_NR >= 1060000000
 #include <CGAL/AABB_traits_3.h>
+#include <CGAL/AABB_triangle_primitive_3.h>
 #else
 #include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #endif
+
+#include <vector>
 
 namespace CGAL {
 namespace Generalized_cylinder_decomposition {
@@ -30,6 +34,21 @@ struct Face_tree_types
 #if CGAL_VERSION_NR >= 1060000000
   using Traits = CGAL::AABB_traits_3<GeomTraits, Primitive>;
 #else
+  using Traits = CGAL::AABB_traits<GeomTraits, Primitive>;
+#endif
+  using Tree = CGAL::AABB_tree<Traits>;
+};
+
+// The tree of a range of triangles held in a std::vector.
+template <class GeomTraits>
+struct Triangle_tree_types
+{
+  using Triangles = std::vector<typename GeomTraits::Triangle_3>;
+#if CGAL_VERSION_NR >= 1060000000
+  using Primitive = CGAL::AABB_triangle_primitive_3<GeomTraits, typename Triangles::const_iterator>;
+  using Traits = CGAL::AABB_traits_3<GeomTraits, Primitive>;
+#else
+  using Primitive = CGAL::AABB_triangle_primitive<GeomTraits, typename Triangles::const_iterator>;
   using Traits = CGAL::AABB_traits<GeomTraits, Primitive>;
 #endif
   using Tree = CGAL::AABB_tree<Traits>;
