@@ -2,11 +2,13 @@
 //
 //   psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]
 //                 [--samples N] [--boundary-refinement on|off] [--joint-pricing on|off]
+//                 [--joint-measurement on|off]
 //
-// (`psb_benchmark --segment METHOD OFF SEG SAMPLES REFINEMENT PRICING` is what each child
-// process runs.) `--samples`, `--boundary-refinement` and `--joint-pricing` set the
-// decomposition's named parameters `number_of_samples`, `boundary_refinement` and
-// `joint_pricing` (for trade-offs and ablations); by default, the package's defaults.
+// (`psb_benchmark --segment METHOD OFF SEG SAMPLES REFINEMENT PRICING MEASUREMENT` is what
+// each child process runs.) `--samples`, `--boundary-refinement`, `--joint-pricing` and
+// `--joint-measurement` set the decomposition's named parameters `number_of_samples`,
+// `boundary_refinement`, `joint_pricing` and `joint_measurement` (for trade-offs and
+// ablations); by default, the package's defaults.
 // ROOT is laid out as ../shared/data/psb: off/<id>.off and seg/<id>/<id>_<k>.seg. Each
 // model is segmented by each method in a fresh process (so that its peak memory is its
 // own, its result does not depend on what ran before it, and a crash or hang of one
@@ -65,6 +67,7 @@ struct Gcd_settings
   std::size_t samples = 0;
   bool boundary_refinement = true;
   bool joint_pricing = true;
+  bool joint_measurement = true;
 };
 
 bool on_or_off(const std::string& value)
@@ -102,11 +105,13 @@ Options parse(int argc, char** argv)
     else if (key == "--samples") o.gcd.samples = std::stoul(value);
     else if (key == "--boundary-refinement") o.gcd.boundary_refinement = on_or_off(value);
     else if (key == "--joint-pricing") o.gcd.joint_pricing = on_or_off(value);
+    else if (key == "--joint-measurement") o.gcd.joint_measurement = on_or_off(value);
     else throw std::invalid_argument("unknown option " + key);
   }
   if (o.data.empty() || o.out.empty())
     throw std::invalid_argument("usage: psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf] "
-                                "[--samples N] [--boundary-refinement on|off] [--joint-pricing on|off]");
+                                "[--samples N] [--boundary-refinement on|off] [--joint-pricing on|off] "
+                                "[--joint-measurement on|off]");
   for (const auto& m : o.methods)
     if (m != "gcd" && m != "sdf" && m != "mcf") throw std::invalid_argument("unknown method " + m);
   if (o.ids.empty())
@@ -189,7 +194,8 @@ std::vector<std::size_t> segment(const std::string& method, const Gcd_settings& 
     CGAL::Generalized_cylinder_decomposition::Decomposition_statistics statistics;
     const auto np = CGAL::parameters::statistics(&statistics)
                         .boundary_refinement(gcd.boundary_refinement)
-                        .joint_pricing(gcd.joint_pricing);
+                        .joint_pricing(gcd.joint_pricing)
+                        .joint_measurement(gcd.joint_measurement);
     if (gcd.samples == 0) CGAL::generalized_cylinder_decomposition(mesh, map, np);
     else CGAL::generalized_cylinder_decomposition(mesh, map, np.number_of_samples(gcd.samples));
     stages = {statistics.sampling_seconds,       statistics.local_cylinder_seconds, statistics.merging_seconds,
@@ -246,9 +252,10 @@ int segment_in_this_process(const char* method, const char* off, const char* seg
 Run run_in_child(const std::string& method, const Gcd_settings& gcd, const fs::path& off, const fs::path& seg)
 {
   const std::string samples = std::to_string(gcd.samples), refinement = gcd.boundary_refinement ? "on" : "off",
-                    pricing = gcd.joint_pricing ? "on" : "off";
+                    pricing = gcd.joint_pricing ? "on" : "off", measurement = gcd.joint_measurement ? "on" : "off";
   const Child_process::Result child = Child_process::run_this_program(
-      "psb_benchmark", {"--segment", method, off.string(), seg.string(), samples, refinement, pricing}, 900);
+      "psb_benchmark", {"--segment", method, off.string(), seg.string(), samples, refinement, pricing, measurement},
+      900);
   Run run;
   run.ok = child.ok;
   run.peak_mib = child.peak_mib;
@@ -420,9 +427,10 @@ void write_summaries(const fs::path& out, const Sums_by_group& sums)
 
 int main(int argc, char** argv)
 {
-  if (argc == 8 && std::string(argv[1]) == "--segment")
-    return segment_in_this_process(argv[2], argv[3], argv[4],
-                                   Gcd_settings{std::stoul(argv[5]), on_or_off(argv[6]), on_or_off(argv[7])});
+  if (argc == 9 && std::string(argv[1]) == "--segment")
+    return segment_in_this_process(
+        argv[2], argv[3], argv[4], Gcd_settings{std::stoul(argv[5]), on_or_off(argv[6]), on_or_off(argv[7]),
+                                                on_or_off(argv[8])});
   Options options;
   try {
     options = parse(argc, argv);

@@ -81,8 +81,9 @@ in the input's coordinates.
        CGAL 5.5 cannot add members to its own chain, so begin the chain with one of the
        package's parameters (`description_length`, `profile_weight`, `tolerance`,
        `cylindricity_threshold`, `cylindricity_measure`, `cover_solver`,
-       `overlapping_cover`, `boundary_refinement`, `joint_pricing`, `generalized_cylinders`, `statistics`) to chain the others
-       in any order; a chain of CGAL's parameters alone is accepted too.
+       `overlapping_cover`, `boundary_refinement`, `joint_pricing`, `joint_measurement`,
+       `generalized_cylinders`, `statistics`) to chain the others in any order; a chain of
+       CGAL's parameters alone is accepted too.
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_samples}
@@ -146,6 +147,18 @@ in the input's coordinates.
                           profiles describe the joint (see the user manual); if not, a
                           candidate takes the joints it borders for free, as this package
                           did before (for ablations)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{joint_measurement}
+    \cgalParamDescription{whether a candidate that chains cylinders through a joint is
+                          measured on sections cut across the joint too, along the Hermite
+                          curve between its pieces' ends, as the paper measures its joint
+                          GCs (each section clipped to what lies on the joint and on the
+                          chain's own blocks, and left out if that is less than half of
+                          it); if not, only the pieces' own sections are measured and a
+                          chain pays nothing for how its profiles change inside the joint
+                          (for ablations)}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

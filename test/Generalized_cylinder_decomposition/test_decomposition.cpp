@@ -454,6 +454,41 @@ TEST(Decomposition, JointPricingCanBeTurnedOff)
   EXPECT_NEAR(free.statistics.objective, cylindricities, 1e-9);
 }
 
+// A thin rod through a wide drum, as a bird's wings through its body: the two halves of
+// the rod are collinear and alike, so a chain of them through the drum bends nowhere and
+// its pieces' profiles match. Measured on the sections cut across the drum too (the
+// default, joint_measurement), the chain's profiles grow to the drum's and shrink back,
+// and no part takes both halves; measured on the rod's own sections alone, one does.
+TEST(Decomposition, AChainThroughAWideJointIsMeasuredAcrossIt)
+{
+  using Synthetic_shapes::circle;
+  using Synthetic_shapes::straight_axis;
+  std::vector<Mesh> parts = {Synthetic_shapes::sweep(circle(0.05), straight_axis({-0.9, 0, 0}, {0.9, 0, 0})),
+                             Synthetic_shapes::sweep(circle(0.3), straight_axis({-0.2, 0, 0}, {0.2, 0, 0}))};
+  const Synthetic_shapes::Labeled_shape shape =
+      Synthetic_shapes::union_of_parts("rod_through_drum", std::move(parts), {"rod", "drum"});
+  // the parts that take faces of the rod on both sides of the drum
+  const auto spanning = [&](const Decomposed& d) {
+    std::set<std::size_t> left, right;
+    for (face_descriptor f : faces(shape.mesh)) {
+      const double x = CGAL::centroid(shape.mesh.point(shape.mesh.source(shape.mesh.halfedge(f))),
+                                      shape.mesh.point(shape.mesh.target(shape.mesh.halfedge(f))),
+                                      shape.mesh.point(shape.mesh.target(shape.mesh.next(shape.mesh.halfedge(f)))))
+                           .x();
+      if (x < -0.4) left.insert(d.labels[f.idx()]);
+      if (x > 0.4) right.insert(d.labels[f.idx()]);
+    }
+    std::size_t both = 0;
+    for (std::size_t part : left) both += right.count(part);
+    return both;
+  };
+  const Decomposed measured = decompose(shape.mesh);
+  const Decomposed unmeasured = decompose(shape.mesh, CGAL::parameters::joint_measurement(false));
+  std::printf("rod through drum: %zu parts measured across the joint, %zu not\n", measured.parts, unmeasured.parts);
+  EXPECT_EQ(spanning(measured), 0u);
+  EXPECT_EQ(spanning(unmeasured), 1u);
+}
+
 TEST(Decomposition, BadInputRaisesInvalidInput)
 {
   Mesh empty;

@@ -99,6 +99,7 @@ json parameters_json(const Decomposition_options& options)
           {"overlapping_cover", options.overlapping_cover},
           {"boundary_refinement", options.boundary_refinement},
           {"joint_pricing", options.joint_pricing},
+          {"joint_measurement", options.joint_measurement},
           {"threads", options.threads}};
 }
 

@@ -53,6 +53,8 @@ void add_decomposition_options(CLI::App& command, Decomposition_options& options
   command.add_flag("!--no-boundary-refinement", options.boundary_refinement,
                    "keep the parts' boundaries as the cover gives them (the paper's behaviour)");
   command.add_flag("!--no-joint-pricing", options.joint_pricing, "candidates take the joints they border for free");
+  command.add_flag("!--no-joint-measurement", options.joint_measurement,
+                   "a chain through a joint is measured on its pieces' sections alone, none cut across the joint");
   command.add_option("--threads", options.threads, "threads of the parallel stages (0: all the machine has)")
       ->capture_default_str();
 }
@@ -81,6 +83,7 @@ std::vector<std::string> as_arguments(const Decomposition_options& options)
   if (options.overlapping_cover) arguments.push_back("--overlapping");
   if (!options.boundary_refinement) arguments.push_back("--no-boundary-refinement");
   if (!options.joint_pricing) arguments.push_back("--no-joint-pricing");
+  if (!options.joint_measurement) arguments.push_back("--no-joint-measurement");
   return arguments;
 }
 

@@ -26,11 +26,13 @@ struct Decomposition_options
   bool overlapping_cover = false;
   bool boundary_refinement = true;
   bool joint_pricing = true;
+  bool joint_measurement = true;
   unsigned int threads = 0;  // 0: as many as TBB takes
 };
 
 // adds --samples, --seed, --tau, -C, --alpha, --epsilon, --overlapping,
-// --no-boundary-refinement, --no-joint-pricing and --threads to `command`
+// --no-boundary-refinement, --no-joint-pricing, --no-joint-measurement and --threads to
+// `command`
 void add_decomposition_options(CLI::App& command, Decomposition_options& options);
 
 // adds the positional argument NAME, a mesh file, to `command`

@@ -49,6 +49,7 @@ bool run_stages(Decomposed_mesh& result, const Decomposition_options& options, P
                        .number_of_samples(options.samples)
                        .random_seed(options.seed)
                        .joint_pricing(options.joint_pricing)
+                       .joint_measurement(options.joint_measurement)
                        .callback(callback));
   const auto stage = [&progress](const char* name, const auto& work) {
     progress.set_stage(name);

@@ -169,8 +169,8 @@ public:
   \param np the named parameters of `CGAL::generalized_cylinder_decomposition()` that the
          stages take: `number_of_samples`, `random_seed`, `cylindricity_threshold`,
          `description_length`, `profile_weight`, `tolerance`, `cylindricity_measure`,
-         `joint_pricing`, `callback`, `vertex_point_map` and `geom_traits`; the others are
-         ignored
+         `joint_pricing`, `joint_measurement`, `callback`, `vertex_point_map` and
+         `geom_traits`; the others are ignored
 
   \throws Invalid_input for a mesh without faces or extent, a face that is not a
           triangle, a coordinate that is not finite, or a parameter out of its range
@@ -374,6 +374,8 @@ private:
                                                       p.local.cylindricity_threshold);
     p.candidates.price_joints =
         choose_parameter(get_parameter(np, internal_np::gcd_joint_pricing), p.candidates.price_joints);
+    p.candidates.measure_joints =
+        choose_parameter(get_parameter(np, internal_np::gcd_joint_measurement), p.candidates.measure_joints);
     if (p.number_of_samples == 0 || !(p.local.cylindricity_threshold > 0.))
       throw Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range: number_of_samples "
                           "must be at least 1 and cylindricity_threshold positive");
@@ -620,8 +622,8 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
 {
   CGAL_precondition(stage_ >= Stage::blocks);
   return run_stage(Stage::candidates, 0.88, 0.92, [&] {
-    candidates_ = internal::Candidate_builder<ConcurrencyTag, Measure, Cylinder>(
-                      measure_, non_local_, blocks_, joint_centroids(), joint_samples(), spacing_,
+    candidates_ = internal::Candidate_builder<ConcurrencyTag, Measure, Cylinder, Slicer>(
+                      slicer_, measure_, non_local_, blocks_, joint_centroids(), joint_samples(), spacing_,
                       normalization_length_, parameters_.candidates)
                       .build();
     statistics_.chains = candidates_.chains;

@@ -27,6 +27,7 @@
   CGAL_GCD_PARAMETER(gcd_overlapping_cover_t, overlapping_cover)         \
   CGAL_GCD_PARAMETER(gcd_boundary_refinement_t, boundary_refinement)     \
   CGAL_GCD_PARAMETER(gcd_joint_pricing_t, joint_pricing)                 \
+  CGAL_GCD_PARAMETER(gcd_joint_measurement_t, joint_measurement)         \
   CGAL_GCD_PARAMETER(gcd_generalized_cylinders_t, generalized_cylinders) \
   CGAL_GCD_PARAMETER(gcd_statistics_t, statistics)                       \
   CGAL_GCD_PARAMETER(gcd_number_of_profiles_t, number_of_profiles)       \
@@ -44,6 +45,7 @@ enum gcd_cover_solver_t { gcd_cover_solver };
 enum gcd_overlapping_cover_t { gcd_overlapping_cover };
 enum gcd_boundary_refinement_t { gcd_boundary_refinement };
 enum gcd_joint_pricing_t { gcd_joint_pricing };
+enum gcd_joint_measurement_t { gcd_joint_measurement };
 enum gcd_generalized_cylinders_t { gcd_generalized_cylinders };
 enum gcd_statistics_t { gcd_statistics };
 enum gcd_number_of_profiles_t { gcd_number_of_profiles };

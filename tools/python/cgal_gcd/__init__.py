@@ -60,7 +60,7 @@ def read_mesh(path, return_repairs=False):
 
 def decompose(vertices, faces, samples=500, seed=1, tau=0.15, C=0.1, alpha=1.0, epsilon=0.005,
               overlapping=False, threads=None, progress=None, boundary_refinement=True,
-              joint_pricing=True):
+              joint_pricing=True, joint_measurement=True):
     """Decomposes a triangle mesh into generalized cylinders, as
     ``CGAL::generalized_cylinder_decomposition()`` does.
 
@@ -77,7 +77,9 @@ def decompose(vertices, faces, samples=500, seed=1, tau=0.15, C=0.1, alpha=1.0, 
     progress: None, or a callable taking the fraction done (0 to 1, never decreasing, about
     every 0.1 s) that may return False to stop the run, which then raises
     :class:`Cancelled`; boundary_refinement: the graph cut that moves the part boundaries
-    (beyond the paper); joint_pricing: whether a part pays for the joints it takes.
+    (beyond the paper); joint_pricing: whether a part pays for the joints it takes;
+    joint_measurement: whether a part that chains cylinders through a joint is measured on
+    sections cut across the joint too.
 
     Returns a :class:`Decomposition`: ``labels``, the (m,) int64 part of every face, which
     the bindings hand over without a copy; ``parts``, a list of :class:`Part` (faces, axis,
@@ -93,7 +95,7 @@ def decompose(vertices, faces, samples=500, seed=1, tau=0.15, C=0.1, alpha=1.0, 
         raise ValueError(f"seed must be an int in [0, 2**32), not {seed!r}")
     return _core._decompose(vertices, faces, samples, seed, float(tau), float(C), float(alpha),
                             float(epsilon), bool(overlapping), bool(boundary_refinement),
-                            bool(joint_pricing), threads, progress)
+                            bool(joint_pricing), bool(joint_measurement), threads, progress)
 
 
 def extract_curve_skeleton(decomposition):

@@ -14,11 +14,16 @@
 //   outside and inside each cylinder it overlaps much (A - B, A and B with the axis of A),
 //   and each of its blocks alone, so that an exact cover always exists.
 // - A chain is pieces of different cylinders joined through the joints between them:
-//   the joint GC between two pieces is the bridge of their axes, through the joint. A
-//   chain is measured on the sections of its pieces in order, so the bend of its axis at
-//   the joint is priced by the straightness; the profiles inside a joint are not part of
-//   any cylinder (that is why it is a joint) and are not measured. A chain is kept, and
-//   grown further, only while it is cheaper than its pieces apart: criterion (5) again.
+//   the joint GC between two pieces is the Hermite curve from the end of one's axis to
+//   the start of the other's, through the joint, with sections cut along it a section
+//   spacing apart as merging cuts a gap, each clipped to what lies on the joint and on
+//   the chain's own blocks (see bridge_sections). A chain is measured on the sections of
+//   its pieces and joints in order, so the bend of its axis at the joint is priced by the
+//   straightness and a profile that changes inside the joint by the profile variation (a
+//   bird's wings chained through its body are not one cylinder). Without
+//   `measure_joints`, the joints' sections are left out, and a chain pays only for the
+//   jump between its pieces' profiles. A chain is kept, and grown further, only while it
+//   is cheaper than its pieces apart: criterion (5) again.
 // - A joint is not a candidate alone: each candidate may take any of the joints it
 //   borders, bridged or not, and pays for each by how badly its description fits the
 //   joint: the area of the joint farther from the candidate's profiles than a section
@@ -63,6 +68,11 @@ struct Candidate_parameters
   /// of a joint is described by it, and from which it is not described at all
   double described_distance = 1.;
   double undescribed_distance = 3.;
+  /// whether a chain is measured on sections cut across its joints too, along the
+  /// Hermite curve between its pieces' ends (the paper's joint GC); without, only the
+  /// pieces' own sections are measured (the named parameter `joint_measurement`, for
+  /// ablations)
+  bool measure_joints = true;
 };
 
 // Points spread over a joint, each standing for a share of the mesh's area (together,
@@ -158,7 +168,7 @@ Vec3 end_point(const std::vector<Dense_section<GeomTraits>>& sections, bool last
   return section_point(last ? sections.back() : sections.front());
 }
 
-template <class ConcurrencyTag, class Measure, class Cylinder>
+template <class ConcurrencyTag, class Measure, class Cylinder, class Slicer>
 class Candidate_builder
 {
   using Geom_traits = typename Measure::Geom_traits;
@@ -187,10 +197,11 @@ class Candidate_builder
 
 public:
   // `section_spacing` is the distance between the cylinders' sections, in the mesh's units.
-  Candidate_builder(const Measure& measure, const std::vector<Cylinder>& cylinders, const Building_blocks& bb,
+  Candidate_builder(const Slicer& slicer, const Measure& measure, const std::vector<Cylinder>& cylinders,
+                    const Building_blocks& bb,
                     const std::vector<Vec3>& joint_centroids, const std::vector<Joint_samples>& joint_samples,
                     double section_spacing, double normalization_length, const Candidate_parameters& parameters)
-    : measure_(measure), cylinders_(cylinders), bb_(bb), joint_centroids_(joint_centroids),
+    : slicer_(slicer), measure_(measure), cylinders_(cylinders), bb_(bb), joint_centroids_(joint_centroids),
       joint_samples_(joint_samples), section_spacing_(section_spacing), normalization_length_(normalization_length),
       parameters_(parameters)
   {}
@@ -358,6 +369,75 @@ private:
     return blocks;
   }
 
+  // Whether face index `f` lies on a joint or on one of the blocks `own` (sorted).
+  bool on_joint_or_own(std::size_t f, const std::vector<std::uint32_t>& own) const
+  {
+    const int block = bb_.face_block[f];
+    return block < 0 || std::binary_search(own.begin(), own.end(), std::uint32_t(block));
+  }
+
+  // Writes into `section` the part of `profile` on a joint or on the blocks `own`, the
+  // parts left out bridged by a chord; false when that is less than half of it.
+  bool clip_to(const typename Slicer::Profile& profile, const std::vector<std::uint32_t>& own,
+               Dense_section<Geom_traits>& section) const
+  {
+    auto& points = section.section.points;
+    section.section.closed = profile.closed;
+    double length = 0., kept_length = 0.;
+    for (std::size_t i = 0; i < profile.number_of_segments(); ++i) {
+      const std::size_t f = get(slicer_.face_index_map(), profile.faces[i]);
+      const double segment_length =
+          std::sqrt(CGAL::to_double(CGAL::squared_distance(profile.points[i], profile.segment_target(i))));
+      length += segment_length;
+      if (!on_joint_or_own(f, own)) continue;
+      kept_length += segment_length;
+      if (points.empty() || !(points.back() == profile.points[i])) points.push_back(profile.points[i]);
+      points.push_back(profile.segment_target(i));
+      section.faces.push_back(f);
+    }
+    if (points.size() > 1 && points.back() == points.front()) points.pop_back();
+    std::sort(section.faces.begin(), section.faces.end());
+    section.faces.erase(std::unique(section.faces.begin(), section.faces.end()), section.faces.end());
+    return points.size() >= 3 && kept_length >= 0.5 * length;
+  }
+
+  // The sections across the joint between `a` and `b`, cut along the Hermite curve between
+  // them a section spacing apart, as merging cuts a gap, each keeping only the part of its
+  // profile that lies on a joint or on the chain's own blocks `own` (the parts left out
+  // bridged by a chord). A plane across a bar where a branch leaves it also runs along the
+  // branch, whose blocks are another cylinder's: that length is not the bar's profile. The
+  // body a limb is chained through is a joint, and its profile is the chain's. A section
+  // that keeps less than half its length is mostly another cylinder's and is not measured
+  // (the bar's circle with chords where a branch as wide as it leaves would read as a
+  // narrowing of the bar).
+  Sections bridge_sections(const Dense_section<Geom_traits>& a, const Dense_section<Geom_traits>& b,
+                           const std::vector<std::uint32_t>& own) const
+  {
+    using Point_3 = typename Geom_traits::Point_3;
+    using Vector_3 = typename Geom_traits::Vector_3;
+    Sections bridge;
+    const Gap_ends ends = gap_ends(a, b);
+    if (!(ends.length > 1.5 * section_spacing_)) return bridge;
+    const std::size_t count = std::min<std::size_t>(std::size_t(ends.length / section_spacing_), 64);
+    typename Slicer::Profile profile;
+    for (std::size_t k = 1; k < count; ++k) {
+      const double s = double(k) / double(count);
+      const Vec3 p = hermite_point(ends.p0, ends.t0, ends.p1, ends.t1, s);
+      const Vec3 t = hermite_tangent(ends.p0, ends.t0, ends.p1, ends.t1, s);
+      const Point_3 point(p[0], p[1], p[2]);
+      const Vector_3 normal(t[0], t[1], t[2]);
+      if (!enclosing_profile(slicer_, point, normal, profile)) continue;
+      Dense_section<Geom_traits> section;
+      if (clip_to(profile, own, section)) {
+        section.section.axis_point = point;
+        section.section.axis_direction = normal;
+        center_on_profile(section);
+        bridge.push_back(std::move(section));
+      }
+    }
+    return bridge;
+  }
+
   // The chains that extend `chain` by one joint and one piece at its last end.
   std::vector<Chain> extensions(const Chain& chain) const
   {
@@ -383,6 +463,13 @@ private:
         extended.joints.insert(std::lower_bound(extended.joints.begin(), extended.joints.end(), j), j);
         extended.sections = chain.pieces.size() > 1 ? chain.sections : oriented(chain.sections, c, true);
         const Sections tail = oriented(next.sections, c, false);
+        if (parameters_.measure_joints) {
+          std::vector<std::uint32_t> own = blocks;
+          own.insert(own.end(), next.blocks.begin(), next.blocks.end());
+          std::sort(own.begin(), own.end());
+          const Sections bridge = bridge_sections(extended.sections.back(), tail.front(), own);
+          extended.sections.insert(extended.sections.end(), bridge.begin(), bridge.end());
+        }
         extended.sections.insert(extended.sections.end(), tail.begin(), tail.end());
         orient_along_axis(extended.sections);
         grown.push_back(std::move(extended));
@@ -456,6 +543,7 @@ private:
     add_with_joints(result_.descriptions.size() - 1, stored.blocks, stored.joints, bordering);
   }
 
+  const Slicer& slicer_;
   const Measure& measure_;
   const std::vector<Cylinder>& cylinders_;
   const Building_blocks& bb_;
