@@ -59,7 +59,8 @@ double reach_past_end(const TriangleMesh& tm, const VertexPointMap& vpm, const F
 // How wide the part is at each of `steps` equal steps past the end `end` of its axis up to
 // `reach` along `direction`, over `end_radius`, the width of its end profile: the largest
 // distance from the axis line of the part's vertices within half a step of each (and
-// within `radius` of the line); a step with no vertex keeps the width before it.
+// within `radius` of the line); a step with no vertex keeps the width before it. `reach`
+// is positive.
 template <class TriangleMesh, class VertexPointMap, class FaceRange>
 std::vector<double> widths_past_end(const TriangleMesh& tm, const VertexPointMap& vpm, const FaceRange& part_faces,
                                     const Vec3& end, const Vec3& direction, double radius, double reach,
@@ -71,7 +72,7 @@ std::vector<double> widths_past_end(const TriangleMesh& tm, const VertexPointMap
     for (auto v : vertices_around_face(halfedge(f, tm), tm)) {
       const Vec3 d = sub(to_array(get(vpm, v)), end);
       const double along = dot(d, direction), across = norm(sub(d, scale(direction, along)));
-      if (!(step > 0.) || along < 0.5 * step || across > radius) continue;
+      if (along < 0.5 * step || across > radius) continue;
       const std::size_t k = std::min(steps, std::size_t(std::lround(along / step)));
       if (k >= 1 && std::abs(along - double(k) * step) <= 0.5 * step) widest[k - 1] = std::max(widest[k - 1], across);
     }
@@ -133,13 +134,14 @@ void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexP
     capped[end] = part.closed && ring_ends_on_surface(moved_ring(placed_ring(part, part.curves[own], own, 0),
                                                                  outwards[end], reach),
                                                       squared_distance_to_surface);
+    if (!(reach > 0.)) continue;
     if (!capped[end]) {
-      if (reach > 0.) past_ends[end].push_back(moved_ring(ring, outwards[end], reach));
+      past_ends[end].push_back(moved_ring(ring, outwards[end], reach));
       continue;
     }
     const std::vector<double> widths = widths_past_end(tm, vpm, part_faces, ends[end], outwards[end],
                                                        1.5 * end_radius[end], reach, end_radius[end], cap_steps);
-    for (std::size_t k = 0; reach > 0. && k < cap_steps; ++k)
+    for (std::size_t k = 0; k < cap_steps; ++k)
       past_ends[end].push_back(
           narrowed_ring(ring, ends[end], outwards[end], reach * double(k + 1) / double(cap_steps), widths[k]));
   }
@@ -182,8 +184,8 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   double part_to_sweep = 0.;
   std::size_t counted = 0;
   for (std::size_t i = 0; i < faces_of_part.size(); i += face_stride, ++counted) {
-    const std::array<Vec3, 3> t = face_points(faces_of_part[i], tm, vpm);
-    part_to_sweep += std::sqrt(CGAL::to_double(sweep.squared_distance(point(scale(add(add(t[0], t[1]), t[2]), 1. / 3.)))));
+    const Vec3 centroid = triangle_centroid(face_points(faces_of_part[i], tm, vpm));
+    part_to_sweep += std::sqrt(CGAL::to_double(sweep.squared_distance(point(centroid))));
   }
   part_to_sweep /= double(std::max<std::size_t>(counted, 1));
 
@@ -316,9 +318,10 @@ linear interpolation of its two neighbouring profile curves (matched with the be
 offset), placed about the axis.
 
 Parts are separate surfaces, not stitched where they meet. A part keeps its length: at an
-end on the surface (a capped or rounded end), a closed part is closed by a cone from its
-end ring to the point where the part's faces end along the axis; at an end inside the
-shape, where it meets another part, its end ring is repeated there and left open: a fan
+end on the surface (a capped or rounded end), a closed part's end ring is carried on to
+where the part's faces end along the axis, narrowed in four steps as the part narrows
+there, and closed by a fan, so that a flat end is closed flat and a rounded one rounded;
+at an end inside the shape, where it meets another part, its end ring is repeated there and left open: a fan
 there would lie across the other part. A part cut open by the mesh's border is an open
 strip. Parts without an axis (joints, or parts the measure could not describe) are left
 out and counted.

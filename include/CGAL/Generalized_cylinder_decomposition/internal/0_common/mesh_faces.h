@@ -53,6 +53,8 @@ inline double triangle_area(const std::array<Vec3, 3>& p)
   return 0.5 * norm(cross(sub(p[1], p[0]), sub(p[2], p[0])));
 }
 
+inline Vec3 triangle_centroid(const std::array<Vec3, 3>& p) { return scale(add(add(p[0], p[1]), p[2]), 1. / 3.); }
+
 // The indices of `faces`, sorted, each once.
 template <class FaceRange, class FaceIndexMap>
 std::vector<std::size_t> face_indices(const FaceRange& faces, FaceIndexMap face_index)

@@ -42,8 +42,8 @@ std::vector<std::vector<Vec3>> principal_axes(const TriangleMesh& tm, const Vert
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   for (auto f : part_faces) {
     const std::array<Vec3, 3> t = face_points(f, tm, vpm);
-    const double a = 0.5 * norm(cross(sub(t[1], t[0]), sub(t[2], t[0])));
-    const Vec3 c = scale(add(add(t[0], t[1]), t[2]), 1. / 3.);
+    const double a = triangle_area(t);
+    const Vec3 c = triangle_centroid(t);
     const Eigen::Vector3d e(c[0], c[1], c[2]);
     area += a;
     first += a * e;

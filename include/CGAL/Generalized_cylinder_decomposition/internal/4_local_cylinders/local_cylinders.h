@@ -212,7 +212,7 @@ std::vector<typename Slicer::face_descriptor> covered_faces(const Slicer& slicer
   const auto face_index = slicer.face_index_map();
   const auto inside = [&](face_descriptor f) {
     const std::array<Vec3, 3> p = face_points(f, tm, slicer.vertex_point_map());
-    return region.contains(scale(add(add(p[0], p[1]), p[2]), 1. / 3.));
+    return region.contains(triangle_centroid(p));
   };
   // a mark per face of the mesh: clearing it costs a bit per face, far less than the
   // hashing of the faces looked at

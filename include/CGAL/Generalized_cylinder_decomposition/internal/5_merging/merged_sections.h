@@ -188,21 +188,51 @@ Gap_ends gap_ends(const Dense_section<GeomTraits>& a, const Dense_section<GeomTr
   return ends;
 }
 
+// Sections cut along the Hermite curve between the ends, `spacing` apart, each by
+// `cut(point, tangent, section)`, which says whether it cut one there.
+template <class GeomTraits, class Cut>
+std::vector<Dense_section<GeomTraits>> sections_in_gap_cut_by(const Gap_ends& ends, double spacing, const Cut& cut)
+{
+  std::vector<Dense_section<GeomTraits>> cut_sections;
+  const std::size_t count = std::min<std::size_t>(std::size_t(ends.length / spacing), 64);
+  cut_sections.reserve(count > 1 ? count - 1 : 0);
+  for (std::size_t k = 1; k < count; ++k) {
+    const double s = double(k) / double(count);
+    Dense_section<GeomTraits> section;
+    if (cut(hermite_point(ends.p0, ends.t0, ends.p1, ends.t1, s), hermite_tangent(ends.p0, ends.t0, ends.p1, ends.t1, s),
+            section))
+      cut_sections.push_back(std::move(section));
+  }
+  return cut_sections;
+}
+
+// The cut of sections_in_gap_cut_by() that is cut_dense_section() by `slicer`.
+template <class Slicer, class GeomTraits>
+auto dense_section_cut(const Slicer& slicer)
+{
+  return [&slicer](const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& section) {
+    return cut_dense_section<Slicer, GeomTraits>(slicer, p, tangent, section);
+  };
+}
+
 // Sections cut along the Hermite curve between the ends, `spacing` apart.
 template <class Slicer, class GeomTraits>
 std::vector<Dense_section<GeomTraits>> sections_in_gap(const Slicer& slicer, const Gap_ends& ends, double spacing)
 {
-  std::vector<Dense_section<GeomTraits>> cut;
-  const std::size_t count = std::min<std::size_t>(std::size_t(ends.length / spacing), 64);
-  cut.reserve(count > 1 ? count - 1 : 0);
-  for (std::size_t k = 1; k < count; ++k) {
-    const double s = double(k) / double(count);
-    Dense_section<GeomTraits> section;
-    if (cut_dense_section<Slicer, GeomTraits>(slicer, hermite_point(ends.p0, ends.t0, ends.p1, ends.t1, s),
-                                              hermite_tangent(ends.p0, ends.t0, ends.p1, ends.t1, s), section))
-      cut.push_back(std::move(section));
-  }
-  return cut;
+  return sections_in_gap_cut_by<GeomTraits>(ends, spacing, dense_section_cut<Slicer, GeomTraits>(slicer));
+}
+
+// Sections cut by `cut` (as sections_in_gap_cut_by) along the Hermite curve between `a`
+// and `b` where they are farther apart than `spacing`, the tangents oriented along the way
+// from `a` to `b`.
+template <class GeomTraits, class Cut>
+std::vector<Dense_section<GeomTraits>> gap_sections_cut_by(const Dense_section<GeomTraits>& a,
+                                                           const Dense_section<GeomTraits>& b, double spacing,
+                                                           const Cut& cut)
+{
+  const Gap_ends ends = gap_ends(a, b);
+  if (!(ends.length > 1.5 * spacing)) return {};
+  return sections_in_gap_cut_by<GeomTraits>(ends, spacing, cut);
 }
 
 // Sections cut along the Hermite curve between `a` and `b` where they are farther apart
@@ -211,9 +241,7 @@ template <class Slicer, class GeomTraits>
 std::vector<Dense_section<GeomTraits>> gap_sections(const Slicer& slicer, const Dense_section<GeomTraits>& a,
                                                     const Dense_section<GeomTraits>& b, double spacing)
 {
-  const Gap_ends ends = gap_ends(a, b);
-  if (!(ends.length > 1.5 * spacing)) return {};
-  return sections_in_gap<Slicer, GeomTraits>(slicer, ends, spacing);
+  return gap_sections_cut_by(a, b, spacing, dense_section_cut<Slicer, GeomTraits>(slicer));
 }
 
 // Turns the plane normals of `count` sections all one way along the axis, as the measure

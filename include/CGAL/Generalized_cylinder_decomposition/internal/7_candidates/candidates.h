@@ -396,8 +396,7 @@ private:
       section.faces.push_back(f);
     }
     if (points.size() > 1 && points.back() == points.front()) points.pop_back();
-    std::sort(section.faces.begin(), section.faces.end());
-    section.faces.erase(std::unique(section.faces.begin(), section.faces.end()), section.faces.end());
+    sort_unique(section.faces);
     return points.size() >= 3 && kept_length >= 0.5 * length;
   }
 
@@ -415,27 +414,19 @@ private:
   {
     using Point_3 = typename Geom_traits::Point_3;
     using Vector_3 = typename Geom_traits::Vector_3;
-    Sections bridge;
-    const Gap_ends ends = gap_ends(a, b);
-    if (!(ends.length > 1.5 * section_spacing_)) return bridge;
-    const std::size_t count = std::min<std::size_t>(std::size_t(ends.length / section_spacing_), 64);
     typename Slicer::Profile profile;
-    for (std::size_t k = 1; k < count; ++k) {
-      const double s = double(k) / double(count);
-      const Vec3 p = hermite_point(ends.p0, ends.t0, ends.p1, ends.t1, s);
-      const Vec3 t = hermite_tangent(ends.p0, ends.t0, ends.p1, ends.t1, s);
-      const Point_3 point(p[0], p[1], p[2]);
-      const Vector_3 normal(t[0], t[1], t[2]);
-      if (!enclosing_profile(slicer_, point, normal, profile)) continue;
-      Dense_section<Geom_traits> section;
-      if (clip_to(profile, own, section)) {
-        section.section.axis_point = point;
-        section.section.axis_direction = normal;
-        center_on_profile(section);
-        bridge.push_back(std::move(section));
-      }
-    }
-    return bridge;
+    return gap_sections_cut_by(a, b, section_spacing_,
+                               [&](const Vec3& p, const Vec3& t, Dense_section<Geom_traits>& section) {
+                                 const Point_3 point(p[0], p[1], p[2]);
+                                 const Vector_3 normal(t[0], t[1], t[2]);
+                                 if (!enclosing_profile(slicer_, point, normal, profile) ||
+                                     !clip_to(profile, own, section))
+                                   return false;
+                                 section.section.axis_point = point;
+                                 section.section.axis_direction = normal;
+                                 center_on_profile(section);
+                                 return true;
+                               });
   }
 
   // The chains that extend `chain` by one joint and one piece at its last end.
