@@ -326,6 +326,33 @@ TEST(Approximation, SweepsOnlyThroughSectionsWhosePlanesDoNotCrossInsideThem)
   EXPECT_EQ(GCD::internal::non_crossing_sections(sections).size(), 7u);
 }
 
+// A flat strip bent in its wide plane, as a fish's trunk: at full resolution it is swept
+// best through its lengthwise sections along a straight principal axis, but their two
+// end sections are slivers. Given two profiles, it must be swept along its bend, whose
+// end profiles say what the strip is (along the straight axis: M12 4.6%, M21 1.1%).
+TEST(Approximation, SweepsAPartAlongTheAxisItsShareOfTheBudgetDescribesBest)
+{
+  constexpr double bend_radius = 0.6, bend_angle = 2.;
+  const Mesh mesh = Synthetic_shapes::sweep(
+      Synthetic_shapes::ellipse(0.3, 0.05),
+      Synthetic_shapes::circular_arc_axis(Point_3(0., 0., 0.), bend_radius, Kernel::Vector_3(1., 0., 0.),
+                                          Kernel::Vector_3(0., 0., 1.), 0., bend_angle));
+  Cylinder gc;
+  gc.is_measured = true;
+  for (int i = 0; i <= 20; ++i) {
+    const double angle = bend_angle * i / 20.;
+    gc.axis.emplace_back(bend_radius * std::cos(angle), 0., bend_radius * std::sin(angle));
+  }
+  for (auto f : faces(mesh)) gc.faces.push_back(f);
+  Mesh approximation;
+  const auto counts = CGAL::approximate_shape(mesh, std::vector<Cylinder>{gc}, approximation,
+                                              CGAL::parameters::number_of_profiles(2).number_of_control_points(64));
+  EXPECT_EQ(counts.profiles, 2u);
+  const GCD::Approximation_errors errors = CGAL::measure_approximation_errors(mesh, approximation, error_samples);
+  EXPECT_LT(errors.mean_original_to_approximation, 0.25);
+  EXPECT_LT(errors.mean_approximation_to_original, 0.25);
+}
+
 // A figure of quality, left to the optimized build: the sanitizers' build runs the same
 // code (approximate_shape, measure_approximation_errors) in the tests around it, and this
 // one alone took 76 s there.

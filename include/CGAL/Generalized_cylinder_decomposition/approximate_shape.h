@@ -12,6 +12,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/Profile_slicer.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/bounding_box_diagonal.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/candidate_axes.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/control_points.h>
@@ -26,6 +27,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <cmath>
@@ -153,23 +155,22 @@ void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexP
                      capped[1] ? std::optional<Vec3>(ring_centre(rings.back())) : std::nullopt});
 }
 
-// How far the surface swept through every one of `sections` is from the part: the mean
-// distance from the part's faces (their centroids) to it, plus the mean distance, by area,
-// from its triangles (their centroids) to the mesh; infinite when nothing can be swept.
+// How far the surface of `part` swept through `simplified` (its chosen curves, through
+// their control points) is from the part: the mean distance from the part's faces (their
+// centroids) to it, plus the mean distance, by area, from its triangles (their centroids)
+// to the mesh; infinite when nothing can be swept.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange>
 double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
-                    const FaceRange& part_faces, const std::vector<Section_points>& sections)
+                    const FaceRange& part_faces, const Sliced_part& part, const std::vector<Rectified_curve>& simplified)
 {
   using Geom_traits = typename Slicer::Geom_traits;
   using Point_3 = typename Geom_traits::Point_3;
   using Tree_types = Triangle_tree_types<Geom_traits>;
-  constexpr std::size_t samples_per_profile = 64, distances = 2000;
-  if (sections.empty()) return std::numeric_limits<double>::infinity();
-  Sliced_part part = rectified_about_axis(sections, samples_per_profile);
-  for (std::size_t i = 0; i < part.curves.size(); ++i) part.chosen.push_back(i);
+  constexpr std::size_t distances = 2000;
+  if (part.curves.empty()) return std::numeric_limits<double>::infinity();
   const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
   Triangle_soup soup;
-  add_part_surface(soup, tm, vpm, part_faces, part, part.curves,
+  add_part_surface(soup, tm, vpm, part_faces, part, simplified,
                    [&](const Vec3& q) { return CGAL::to_double(slicer.aabb_tree().squared_distance(point(q))); });
   if (soup.triangles.empty()) return std::numeric_limits<double>::infinity();
   typename Tree_types::Triangles triangles;
@@ -200,51 +201,143 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   return part_to_sweep + (sweep_area > 0. ? sweep_to_mesh / sweep_area : 0.);
 }
 
-// The sections the part `gc` is swept through: those, free of folds, along the axis that
-// describes the part best (`sweep_misfit`; ties to the first) of the decomposition's axis,
-// the part's three principal axes, and the axes through the centroids of each one's
-// sections, twice over.
+// The curves of `part` under a budget of its own, `profiles` profile curves and
+// `control_points` control points, as the whole shape's budget chooses them; the profiles
+// are recorded in `part.chosen`.
+inline std::vector<Rectified_curve> budgeted_curves(Sliced_part& part, std::size_t profiles, std::size_t control_points)
+{
+  std::vector<Sliced_part> alone(1, std::move(part));
+  choose_profiles(alone, profiles);
+  part = std::move(alone.front());
+  std::vector<Controlled_curve> curves;
+  for (std::size_t i : part.chosen) curves.push_back({&part.curves[i], {}});
+  choose_control_points(curves, control_points);
+  std::vector<Rectified_curve> simplified;
+  for (const Controlled_curve& c : curves) simplified.push_back(curve_through_controls(c));
+  return simplified;
+}
+
+// A part with the ways it can be swept: along each candidate axis, its sections free of
+// folds, rectified.
+template <class Cylinder>
+struct Part_sweeps
+{
+  const Cylinder* cylinder = nullptr;
+  std::vector<Sliced_part> candidates;
+};
+
+// The ways the part `gc` can be swept: along the decomposition's axis, the part's three
+// principal axes, and the axes through the centroids of each one's sections, twice over,
+// the sections free of folds along each; those with no section are left out.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class Cylinder>
-std::vector<Section_points> sweepable_sections(const Slicer& slicer, const TriangleMesh& tm,
-                                               const VertexPointMap& vpm, const Cylinder& gc, double spacing)
+Part_sweeps<Cylinder> part_sweeps(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                                  const Cylinder& gc, double spacing)
 {
   constexpr int centring_rounds = 2;
+  constexpr std::size_t samples_per_profile = 64;
   std::vector<std::vector<Vec3>> axes(1);
   for (const auto& p : gc.axis) axes.front().push_back(to_array(p));
   for (auto& axis : principal_axes(tm, vpm, gc.faces)) axes.push_back(std::move(axis));
-  std::vector<Section_points> best;
-  double best_misfit = std::numeric_limits<double>::infinity();
+  Part_sweeps<Cylinder> sweeps;
+  sweeps.cylinder = &gc;
   for (std::vector<Vec3>& axis : axes)
     for (int round = 0; round <= centring_rounds && axis.size() >= 2; ++round) {
-      std::vector<Section_points> sections =
+      const std::vector<Section_points> sections =
           non_crossing_sections(cross_sections_of_part(slicer, tm, vpm, gc.faces, axis, spacing));
-      const double misfit = sweep_misfit(slicer, tm, vpm, gc.faces, sections);
       axis = axis_through_centroids(sections);
-      if (misfit < best_misfit) {
-        best_misfit = misfit;
-        best = std::move(sections);
-      }
+      if (!sections.empty()) sweeps.candidates.push_back(rectified_about_axis(sections, samples_per_profile));
     }
+  return sweeps;
+}
+
+// The index of the candidate of `sweeps` that sweeps the surface nearest to the part
+// (`sweep_misfit`; ties to the first) with `profiles` profile curves and `control_points`
+// control points, or with every profile and control point when `profiles` is 0.
+template <class Slicer, class TriangleMesh, class VertexPointMap, class Cylinder>
+std::size_t best_sweep(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                       Part_sweeps<Cylinder>& sweeps, std::size_t profiles, std::size_t control_points)
+{
+  std::size_t best = 0;
+  double best_misfit = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < sweeps.candidates.size(); ++c) {
+    Sliced_part& part = sweeps.candidates[c];
+    std::vector<Rectified_curve> simplified;
+    if (profiles == 0) {
+      part.chosen.clear();
+      for (std::size_t i = 0; i < part.curves.size(); ++i) part.chosen.push_back(i);
+      simplified = part.curves;
+    } else {
+      simplified = budgeted_curves(part, profiles, control_points);
+    }
+    const double misfit = sweep_misfit(slicer, tm, vpm, sweeps.cylinder->faces, part, simplified);
+    if (misfit < best_misfit) {
+      best_misfit = misfit;
+      best = c;
+    }
+  }
   return best;
 }
 
-// The parts with an axis and a section along it, cut and rectified; `described[k]` is
-// the cylinder of part k.
-template <class Slicer, class TriangleMesh, class VertexPointMap, class CylinderRange>
-std::vector<Sliced_part> sliced_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
-                                      const CylinderRange& cylinders, double spacing,
-                                      std::vector<const typename CylinderRange::value_type*>& described)
+// The profile curves and control points over the whole shape, as many as `counts` asks
+// for, recorded in it; returns the chosen curves, part after part.
+inline std::vector<Controlled_curve> chosen_curves(std::vector<Sliced_part>& parts, Approximation_counts& counts)
 {
-  constexpr std::size_t samples_per_profile = 64;
-  std::vector<Sliced_part> parts;
-  for (const auto& gc : cylinders) {
-    if (!gc.is_measured || gc.axis.size() < 2) continue;
-    const std::vector<Section_points> sections = sweepable_sections(slicer, tm, vpm, gc, spacing);
-    if (sections.empty()) continue;
-    parts.push_back(rectified_about_axis(sections, samples_per_profile));
-    described.push_back(&gc);
+  counts.profiles = choose_profiles(parts, counts.requested_profiles);
+  std::vector<Controlled_curve> curves;
+  for (const auto& part : parts)
+    for (std::size_t i : part.chosen) curves.push_back({&part.curves[i], {}});
+  counts.control_points = choose_control_points(curves, counts.requested_control_points);
+  return curves;
+}
+
+// Fills `parts` with the parts swept as their share of the budget describes them best,
+// `described[k]` the cylinder of part k, and `curves` with their chosen curves
+// (`chosen_curves`); the budget is `profiles` and `control_points`, by default 10 profiles
+// per part and 10 control points per profile, and `counts` records it. An axis is chosen twice: at full resolution first, which shares the budget
+// out among the parts, then under each part's share, since a part given its two end
+// profiles alone is described best along an axis whose ends say the most of it, not the
+// one whose dense sections do (a bent, flat trunk is swept best through its lengthwise
+// silhouettes, but its two end silhouettes are slivers).
+template <class ConcurrencyTag, class Slicer, class TriangleMesh, class VertexPointMap, class CylinderRange>
+void budgeted_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                    const CylinderRange& cylinders, double spacing, std::optional<std::size_t> profiles,
+                    std::optional<std::size_t> control_points, Approximation_counts& counts,
+                    std::vector<Sliced_part>& parts, std::vector<Controlled_curve>& curves,
+                    std::vector<const typename CylinderRange::value_type*>& described)
+{
+  using Cylinder = typename CylinderRange::value_type;
+  std::vector<const Cylinder*> with_axis;
+  for (const Cylinder& gc : cylinders)
+    if (gc.is_measured && gc.axis.size() >= 2) with_axis.push_back(&gc);
+  std::vector<Part_sweeps<Cylinder>> all_sweeps(with_axis.size());
+  std::vector<std::size_t> choice(with_axis.size(), 0);
+  parallel_loop_without_progress<ConcurrencyTag>(with_axis.size(), [&](std::size_t k) {
+    all_sweeps[k] = part_sweeps(slicer, tm, vpm, *with_axis[k], spacing);
+    if (!all_sweeps[k].candidates.empty()) choice[k] = best_sweep(slicer, tm, vpm, all_sweeps[k], 0, 0);
+  });
+  std::vector<Part_sweeps<Cylinder>> sweeps;
+  for (std::size_t k = 0; k < with_axis.size(); ++k) {
+    if (all_sweeps[k].candidates.empty()) continue;
+    parts.push_back(all_sweeps[k].candidates[choice[k]]);
+    described.push_back(with_axis[k]);
+    sweeps.push_back(std::move(all_sweeps[k]));
   }
-  return parts;
+  counts.requested_profiles = profiles ? *profiles : 10 * parts.size();
+  counts.requested_control_points =
+      control_points ? *control_points : 10 * choose_profiles(parts, counts.requested_profiles);
+  curves = chosen_curves(parts, counts);
+
+  std::vector<std::size_t> profile_share(parts.size()), control_share(parts.size());
+  for (std::size_t p = 0, next_curve = 0; p < parts.size(); ++p) {
+    profile_share[p] = parts[p].chosen.size();
+    for (std::size_t k = 0; k < profile_share[p]; ++k) control_share[p] += curves[next_curve++].controls.size();
+  }
+  choice.assign(parts.size(), 0);
+  parallel_loop_without_progress<ConcurrencyTag>(parts.size(), [&](std::size_t p) {
+    choice[p] = best_sweep(slicer, tm, vpm, sweeps[p], profile_share[p], control_share[p]);
+  });
+  for (std::size_t p = 0; p < parts.size(); ++p) parts[p] = sweeps[p].candidates[choice[p]];
+  curves = chosen_curves(parts, counts);
 }
 
 // The swept surfaces of the parts; `curves` are the chosen profile curves of all parts, in
@@ -300,10 +393,16 @@ bounding-box diagonal, and the profiles rectified in a frame carried along the a
 axis is, of the decomposition's axis of the part, the part's three principal axes (those
 of its faces' covariance, straight through its extent) and the axes through the centroids
 of each one's sections (twice over, as ROSA centres its points), the one along which the
-part's dense sections sweep the surface nearest to the part (the mean distance from the
-part's faces to the sweep plus that from the sweep to the mesh): the decomposition's axis
-is the one its measure was computed on, and for a blob-like part (a body, a vase's belly)
-it may run at a slant or across the part, whose planes cut it lengthwise. Of the sections
+part's profiles sweep the surface nearest to the part (the mean distance from the part's
+faces to the sweep plus that from the sweep to the mesh) with the part's share of the
+budget: the axes are first compared with every dense profile, which shares the budget out
+among the parts (below), then again with the profiles and control points the part's
+share chooses along each, and the budget is shared out anew along the winners. The
+decomposition's axis is the one its measure was computed on, and for a blob-like part (a
+body, a vase's belly) it may run at a slant or across the part, whose planes cut it
+lengthwise; and a part given few profiles is described best along an axis whose end
+profiles say the most of it (a bent, flat trunk is swept closest through its lengthwise
+sections, but its two end ones are slivers). Of the sections
 along an axis, those that lie on the part's own faces are kept, and of them the longest
 run in which each lies wholly ahead of the previous one's plane and that one wholly
 behind its own, so that no sweep folds over itself.
@@ -326,6 +425,9 @@ there would lie across the other part. A part cut open by the mesh's border is a
 strip. Parts without an axis (joints, or parts the measure could not describe) are left
 out and counted.
 
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+        `CGAL::Parallel_if_available_tag` (the default): the parts' axes are compared on
+        TBB's threads with a parallel tag and TBB linked. The result does not depend on it.
 \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`, triangulated
 \tparam CylinderRange a range of `Generalized_cylinder_decomposition::Generalized_cylinder<TriangleMesh, GeomTraits>`
 \tparam OutputMesh a model of `MutableFaceGraph`
@@ -365,7 +467,7 @@ out and counted.
 \returns `#G`, `#P` and `#C` as built, the budget asked for and the parts left out
 \throws Generalized_cylinder_decomposition::Invalid_input when `tm` has no face, no extent, or a face that is not a triangle
 */
-template <class TriangleMesh, class CylinderRange, class OutputMesh,
+template <class ConcurrencyTag = Parallel_if_available_tag, class TriangleMesh, class CylinderRange, class OutputMesh,
           class NamedParameters = parameters::Default_named_parameters>
 Generalized_cylinder_decomposition::Approximation_counts
 approximate_shape(const TriangleMesh& tm, const CylinderRange& cylinders, OutputMesh& output,
@@ -385,21 +487,18 @@ approximate_shape(const TriangleMesh& tm, const CylinderRange& cylinders, Output
   const double diagonal = GCD::internal::bounding_box_diagonal(tm, vpm);
   if (!(diagonal > 0.)) throw GCD::Invalid_input("approximate_shape: the mesh has no extent");
 
+  const std::optional<std::size_t> profiles =
+      choose_parameter(get_parameter(np, internal_np::gcd_number_of_profiles), std::optional<std::size_t>());
+  const std::optional<std::size_t> control_points =
+      choose_parameter(get_parameter(np, internal_np::gcd_number_of_control_points), std::optional<std::size_t>());
   GCD::Approximation_counts counts;
+  std::vector<GCD::internal::Sliced_part> parts;
+  std::vector<GCD::internal::Controlled_curve> curves;
   std::vector<const typename CylinderRange::value_type*> part_cylinders;
-  std::vector<GCD::internal::Sliced_part> parts =
-      GCD::internal::sliced_parts(slicer, tm, vpm, cylinders, 0.01 * diagonal, part_cylinders);
+  GCD::internal::budgeted_parts<ConcurrencyTag>(slicer, tm, vpm, cylinders, 0.01 * diagonal, profiles, control_points, counts, parts,
+                                curves, part_cylinders);
   counts.cylinders = parts.size();
   counts.parts_left_out = std::size_t(std::distance(cylinders.begin(), cylinders.end())) - parts.size();
-  counts.requested_profiles = choose_parameter(get_parameter(np, internal_np::gcd_number_of_profiles), 10 * parts.size());
-  counts.profiles = GCD::internal::choose_profiles(parts, counts.requested_profiles);
-  counts.requested_control_points =
-      choose_parameter(get_parameter(np, internal_np::gcd_number_of_control_points), 10 * counts.profiles);
-
-  std::vector<GCD::internal::Controlled_curve> curves;
-  for (const auto& part : parts)
-    for (std::size_t i : part.chosen) curves.push_back({&part.curves[i], {}});
-  counts.control_points = GCD::internal::choose_control_points(curves, counts.requested_control_points);
   GCD::internal::write_soup(GCD::internal::swept_parts(slicer, tm, vpm, parts, curves, part_cylinders), output);
   return counts;
 }
