@@ -161,7 +161,8 @@ void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexP
 // to the mesh; infinite when nothing can be swept.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange>
 double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
-                    const FaceRange& part_faces, const Sliced_part& part, const std::vector<Rectified_curve>& simplified)
+                    const FaceRange& part_faces, const Sliced_part& part,
+                    const std::vector<Rectified_curve>& simplified)
 {
   using Geom_traits = typename Slicer::Geom_traits;
   using Point_3 = typename Geom_traits::Point_3;
@@ -293,11 +294,12 @@ inline std::vector<Controlled_curve> chosen_curves(std::vector<Sliced_part>& par
 // Fills `parts` with the parts swept as their share of the budget describes them best,
 // `described[k]` the cylinder of part k, and `curves` with their chosen curves
 // (`chosen_curves`); the budget is `profiles` and `control_points`, by default 10 profiles
-// per part and 10 control points per profile, and `counts` records it. An axis is chosen twice: at full resolution first, which shares the budget
-// out among the parts, then under each part's share, since a part given its two end
-// profiles alone is described best along an axis whose ends say the most of it, not the
-// one whose dense sections do (a bent, flat trunk is swept best through its lengthwise
-// silhouettes, but its two end silhouettes are slivers).
+// per part and 10 control points per profile, and `counts` records it. An axis is chosen
+// twice: at full resolution first, which shares the budget out among the parts, then
+// under each part's share, since a part given its two end profiles alone is described
+// best along an axis whose ends say the most of it, not the one whose dense sections do
+// (a bent, flat trunk is swept best through its lengthwise silhouettes, but its two end
+// silhouettes are slivers).
 template <class ConcurrencyTag, class Slicer, class TriangleMesh, class VertexPointMap, class CylinderRange>
 void budgeted_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
                     const CylinderRange& cylinders, double spacing, std::optional<std::size_t> profiles,
@@ -467,8 +469,8 @@ out and counted.
 \returns `#G`, `#P` and `#C` as built, the budget asked for and the parts left out
 \throws Generalized_cylinder_decomposition::Invalid_input when `tm` has no face, no extent, or a face that is not a triangle
 */
-template <class ConcurrencyTag = Parallel_if_available_tag, class TriangleMesh, class CylinderRange, class OutputMesh,
-          class NamedParameters = parameters::Default_named_parameters>
+template <class ConcurrencyTag = Parallel_if_available_tag, class TriangleMesh, class CylinderRange,
+          class OutputMesh, class NamedParameters = parameters::Default_named_parameters>
 Generalized_cylinder_decomposition::Approximation_counts
 approximate_shape(const TriangleMesh& tm, const CylinderRange& cylinders, OutputMesh& output,
                   const NamedParameters& np = parameters::default_values())
@@ -495,8 +497,8 @@ approximate_shape(const TriangleMesh& tm, const CylinderRange& cylinders, Output
   std::vector<GCD::internal::Sliced_part> parts;
   std::vector<GCD::internal::Controlled_curve> curves;
   std::vector<const typename CylinderRange::value_type*> part_cylinders;
-  GCD::internal::budgeted_parts<ConcurrencyTag>(slicer, tm, vpm, cylinders, 0.01 * diagonal, profiles, control_points, counts, parts,
-                                curves, part_cylinders);
+  GCD::internal::budgeted_parts<ConcurrencyTag>(slicer, tm, vpm, cylinders, 0.01 * diagonal, profiles,
+                                                control_points, counts, parts, curves, part_cylinders);
   counts.cylinders = parts.size();
   counts.parts_left_out = std::size_t(std::distance(cylinders.begin(), cylinders.end())) - parts.size();
   GCD::internal::write_soup(GCD::internal::swept_parts(slicer, tm, vpm, parts, curves, part_cylinders), output);
