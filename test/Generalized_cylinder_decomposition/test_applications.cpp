@@ -353,6 +353,19 @@ TEST(Approximation, SweepsAPartAlongTheAxisItsShareOfTheBudgetDescribesBest)
   EXPECT_LT(errors.mean_approximation_to_original, 0.25);
 }
 
+// A round tube with eight control points per profile would be octagons, 0.75% of the
+// diagonal inside it: its curves are splines through their control points.
+TEST(Approximation, ProfileCurvesAreRoundWhereTheProfileIs)
+{
+  const Decomposed d = decomposed(Synthetic_shapes::straight_tube().mesh);
+  Mesh approximation;
+  CGAL::approximate_shape(d.mesh, d.cylinders, approximation,
+                          CGAL::parameters::number_of_profiles(2).number_of_control_points(16));
+  const GCD::Approximation_errors errors = CGAL::measure_approximation_errors(d.mesh, approximation, error_samples);
+  EXPECT_LT(errors.hausdorff, 0.2);
+  EXPECT_LT(errors.mean_original_to_approximation, 0.05);
+}
+
 // A figure of quality, left to the optimized build: the sanitizers' build runs the same
 // code (approximate_shape, measure_approximation_errors) in the tests around it, and this
 // one alone took 76 s there.

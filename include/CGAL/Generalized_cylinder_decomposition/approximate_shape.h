@@ -413,8 +413,11 @@ The profile curves are chosen over the whole shape by the measure's recursive in
 each part begins with its two end profiles, then the profile farthest from the linear
 interpolation of the chosen ones around it, in any part, is added, while the budget
 allows. The control points are chosen in the same way over all the chosen curves (three to
-begin with on a closed curve, the ends on an open one), each curve being the polygon
-through its control points. The surface of a part is swept: at each dense plane, the
+begin with on a closed curve, the ends on an open one), the farthest sample from the
+polygon through them first; each curve is then, of the polygon and the centripetal
+Catmull-Rom spline through its control points, the nearer to its profile (the paper
+interpolates control points to higher order; a spline bulges past a rectangle's corners,
+where the polygon keeps them). The surface of a part is swept: at each dense plane, the
 linear interpolation of its two neighbouring profile curves (matched with the best cyclic
 offset), placed about the axis.
 

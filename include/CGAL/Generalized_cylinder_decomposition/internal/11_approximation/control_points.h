@@ -7,8 +7,9 @@
 #define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_INTERNAL_11_APPROXIMATION_CONTROL_POINTS_H
 
 // The control points of the chosen profile curves, under one budget for the whole shape:
-// each profile curve is the polygon through its control points, chosen as Douglas-Peucker
-// chooses them, the farthest sample from the polygon over all the curves first. A closed
+// the control points are chosen as Douglas-Peucker chooses them, the farthest sample from
+// the polygon through them over all the curves first, and each curve is then the polygon
+// or the spline through them, whichever is nearer to it (curve_through_controls). A closed
 // curve starts with three control points (its first sample, the sample farthest from it,
 // then the farthest from that polygon), an open one with its two ends.
 
@@ -119,12 +120,62 @@ inline std::size_t choose_control_points(std::vector<Controlled_curve>& curves, 
   return chosen;
 }
 
-// The curve through the control points, resampled with as many samples as the original.
+// The point at `s` in [0, 1] from q[1] to q[2] of the centripetal Catmull-Rom segment
+// through q[0], ..., q[3] (Barry and Goldman's pyramid).
+inline Vec2 catmull_rom_point(const Vec2* q, double s)
+{
+  double knot[4] = {0., 0., 0., 0.};
+  for (int k = 1; k < 4; ++k) knot[k] = knot[k - 1] + std::max(1e-12, std::sqrt(norm(sub(q[k], q[k - 1]))));
+  const double t = knot[1] + s * (knot[2] - knot[1]);
+  const auto lerp = [t](const Vec2& a, const Vec2& b, double ta, double tb) {
+    const double w = (t - ta) / (tb - ta);
+    return Vec2{a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1])};
+  };
+  const Vec2 a1 = lerp(q[0], q[1], knot[0], knot[1]), a2 = lerp(q[1], q[2], knot[1], knot[2]),
+             a3 = lerp(q[2], q[3], knot[2], knot[3]);
+  return lerp(lerp(a1, a2, knot[0], knot[2]), lerp(a2, a3, knot[1], knot[3]), knot[1], knot[2]);
+}
+
+// The centripetal Catmull-Rom spline through `controls` (at least three), cyclic when
+// `closed`, an open one continued past its ends by reflection, `per_span` points a span.
+inline std::vector<Vec2> spline_through(const std::vector<Vec2>& controls, bool closed, std::size_t per_span)
+{
+  const std::size_t k = controls.size();
+  const auto reflected = [](const Vec2& end, const Vec2& next) {
+    return Vec2{2. * end[0] - next[0], 2. * end[1] - next[1]};
+  };
+  std::vector<Vec2> q{closed ? controls[k - 1] : reflected(controls[0], controls[1])};
+  q.insert(q.end(), controls.begin(), controls.end());
+  if (closed) {
+    q.push_back(controls[0]);
+    q.push_back(controls[1]);
+  } else {
+    q.push_back(reflected(controls[k - 1], controls[k - 2]));
+  }
+  std::vector<Vec2> spline;
+  for (std::size_t i = 0; i < (closed ? k : k - 1); ++i)
+    for (std::size_t j = 0; j < per_span; ++j) spline.push_back(catmull_rom_point(&q[i], double(j) / double(per_span)));
+  if (!closed) spline.push_back(controls.back());
+  return spline;
+}
+
+// The curve through the control points, resampled with as many samples as the original:
+// of the polygon through them and the centripetal Catmull-Rom spline through them, the
+// nearer to the original (Hausdorff distance), so that a round profile is round and a
+// profile with corners keeps them (the spline bulges past a rectangle's corners). The
+// paper's approximation interpolates its control points to higher order; the choice is
+// one bit per curve.
 inline Rectified_curve curve_through_controls(const Controlled_curve& c)
 {
-  std::vector<Vec2> polygon;
-  for (std::size_t i : c.controls) polygon.push_back(c.curve->samples[i]);
-  return {resample(polygon, c.curve->closed, c.curve->samples.size()), c.curve->closed};
+  constexpr std::size_t points_per_span = 16;
+  std::vector<Vec2> controls;
+  for (std::size_t i : c.controls) controls.push_back(c.curve->samples[i]);
+  const std::size_t samples = c.curve->samples.size();
+  Rectified_curve polygon{resample(controls, c.curve->closed, samples), c.curve->closed};
+  if (controls.size() < 3) return polygon;
+  Rectified_curve spline{resample(spline_through(controls, c.curve->closed, points_per_span), c.curve->closed, samples),
+                         c.curve->closed};
+  return hausdorff_distance(spline, *c.curve) <= hausdorff_distance(polygon, *c.curve) ? spline : polygon;
 }
 
 }  // namespace internal
