@@ -279,11 +279,11 @@ std::size_t best_sweep(const Slicer& slicer, const TriangleMesh& tm, const Verte
   return best;
 }
 
-// The profile curves and control points over the whole shape, as many as `counts` asks
-// for, recorded in it; returns the chosen curves, part after part.
-inline std::vector<Controlled_curve> chosen_curves(std::vector<Sliced_part>& parts, Approximation_counts& counts)
+// The control points of the parts' chosen profile curves over the whole shape, as many as
+// `counts` asks for, recorded in it; returns the curves, part after part.
+inline std::vector<Controlled_curve> controlled_curves(const std::vector<Sliced_part>& parts,
+                                                       Approximation_counts& counts)
 {
-  counts.profiles = choose_profiles(parts, counts.requested_profiles);
   std::vector<Controlled_curve> curves;
   for (const auto& part : parts)
     for (std::size_t i : part.chosen) curves.push_back({&part.curves[i], {}});
@@ -293,7 +293,7 @@ inline std::vector<Controlled_curve> chosen_curves(std::vector<Sliced_part>& par
 
 // Fills `parts` with the parts swept as their share of the budget describes them best,
 // `described[k]` the cylinder of part k, and `curves` with their chosen curves
-// (`chosen_curves`); the budget is `profiles` and `control_points`, by default 10 profiles
+// (`controlled_curves`); the budget is `profiles` and `control_points`, by default 10 profiles
 // per part and 10 control points per profile, and `counts` records it. An axis is chosen
 // twice: at full resolution first, which shares the budget out among the parts, then
 // under each part's share, since a part given its two end profiles alone is described
@@ -325,9 +325,9 @@ void budgeted_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
     sweeps.push_back(std::move(all_sweeps[k]));
   }
   counts.requested_profiles = profiles ? *profiles : 10 * parts.size();
-  counts.requested_control_points =
-      control_points ? *control_points : 10 * choose_profiles(parts, counts.requested_profiles);
-  curves = chosen_curves(parts, counts);
+  counts.profiles = choose_profiles(parts, counts.requested_profiles);
+  counts.requested_control_points = control_points ? *control_points : 10 * counts.profiles;
+  curves = controlled_curves(parts, counts);
 
   std::vector<std::size_t> profile_share(parts.size()), control_share(parts.size());
   for (std::size_t p = 0, next_curve = 0; p < parts.size(); ++p) {
@@ -339,7 +339,8 @@ void budgeted_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
     choice[p] = best_sweep(slicer, tm, vpm, sweeps[p], profile_share[p], control_share[p]);
   });
   for (std::size_t p = 0; p < parts.size(); ++p) parts[p] = sweeps[p].candidates[choice[p]];
-  curves = chosen_curves(parts, counts);
+  counts.profiles = choose_profiles(parts, counts.requested_profiles);
+  curves = controlled_curves(parts, counts);
 }
 
 // The swept surfaces of the parts; `curves` are the chosen profile curves of all parts, in

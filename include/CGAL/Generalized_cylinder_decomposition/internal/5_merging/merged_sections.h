@@ -151,9 +151,12 @@ inline Vec3 hermite_tangent(const Vec3& p0, const Vec3& t0, const Vec3& p1, cons
 }
 
 // The section of `slicer`'s mesh by the plane through `p` orthogonal to `tangent`, where
-// `enclosing_profile` finds one, centred on its profile.
-template <class Slicer, class GeomTraits>
-bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& out)
+// `enclosing_profile` finds one, with what of its profile `take(profile, out)` writes
+// into `out` (the profile's points, whether it is closed, its faces), centred on that;
+// false when there is no profile or `take` returns false.
+template <class Slicer, class GeomTraits, class Take>
+bool cut_dense_section_taking(const Slicer& slicer, const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& out,
+                              const Take& take)
 {
   using Point_3 = typename GeomTraits::Point_3;
   using Vector_3 = typename GeomTraits::Vector_3;
@@ -162,11 +165,25 @@ bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent,
   // Cut in a buffer of the thread, then copied: what is kept holds no more storage than it
   // takes, and the profiles walked and dropped on the way allocate nothing.
   thread_local typename Slicer::Profile profile;
-  if (!enclosing_profile(slicer, point, normal, profile)) return false;
-  out.faces = face_indices(profile.faces, slicer.face_index_map());
-  out.section = Cross_section<GeomTraits>{point, normal, profile.points, profile.closed};
+  if (!enclosing_profile(slicer, point, normal, profile) || !take(profile, out)) return false;
+  out.section.axis_point = point;
+  out.section.axis_direction = normal;
   center_on_profile(out);
   return true;
+}
+
+// The section of `slicer`'s mesh by the plane through `p` orthogonal to `tangent`, where
+// `enclosing_profile` finds one, centred on its profile.
+template <class Slicer, class GeomTraits>
+bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& out)
+{
+  return cut_dense_section_taking<Slicer, GeomTraits>(
+      slicer, p, tangent, out, [&slicer](const typename Slicer::Profile& profile, Dense_section<GeomTraits>& section) {
+        section.faces = face_indices(profile.faces, slicer.face_index_map());
+        section.section.points = profile.points;
+        section.section.closed = profile.closed;
+        return true;
+      });
 }
 
 // The ends of the gap between two sections: their axis points, and their axis
@@ -199,8 +216,8 @@ std::vector<Dense_section<GeomTraits>> sections_in_gap_cut_by(const Gap_ends& en
   for (std::size_t k = 1; k < count; ++k) {
     const double s = double(k) / double(count);
     Dense_section<GeomTraits> section;
-    if (cut(hermite_point(ends.p0, ends.t0, ends.p1, ends.t1, s), hermite_tangent(ends.p0, ends.t0, ends.p1, ends.t1, s),
-            section))
+    const Vec3 point = hermite_point(ends.p0, ends.t0, ends.p1, ends.t1, s);
+    if (cut(point, hermite_tangent(ends.p0, ends.t0, ends.p1, ends.t1, s), section))
       cut_sections.push_back(std::move(section));
   }
   return cut_sections;

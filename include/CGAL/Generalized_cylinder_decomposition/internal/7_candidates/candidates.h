@@ -412,20 +412,12 @@ private:
   Sections bridge_sections(const Dense_section<Geom_traits>& a, const Dense_section<Geom_traits>& b,
                            const std::vector<std::uint32_t>& own) const
   {
-    using Point_3 = typename Geom_traits::Point_3;
-    using Vector_3 = typename Geom_traits::Vector_3;
-    typename Slicer::Profile profile;
+    const auto clipped = [&](const typename Slicer::Profile& profile, Dense_section<Geom_traits>& section) {
+      return clip_to(profile, own, section);
+    };
     return gap_sections_cut_by(a, b, section_spacing_,
                                [&](const Vec3& p, const Vec3& t, Dense_section<Geom_traits>& section) {
-                                 const Point_3 point(p[0], p[1], p[2]);
-                                 const Vector_3 normal(t[0], t[1], t[2]);
-                                 if (!enclosing_profile(slicer_, point, normal, profile) ||
-                                     !clip_to(profile, own, section))
-                                   return false;
-                                 section.section.axis_point = point;
-                                 section.section.axis_direction = normal;
-                                 center_on_profile(section);
-                                 return true;
+                                 return cut_dense_section_taking<Slicer, Geom_traits>(slicer_, p, t, section, clipped);
                                });
   }
 
@@ -455,10 +447,8 @@ private:
         extended.sections = chain.pieces.size() > 1 ? chain.sections : oriented(chain.sections, c, true);
         const Sections tail = oriented(next.sections, c, false);
         if (parameters_.measure_joints) {
-          std::vector<std::uint32_t> own = blocks;
-          own.insert(own.end(), next.blocks.begin(), next.blocks.end());
-          std::sort(own.begin(), own.end());
-          const Sections bridge = bridge_sections(extended.sections.back(), tail.front(), own);
+          const Sections bridge =
+              bridge_sections(extended.sections.back(), tail.front(), sorted_union(blocks, next.blocks));
           extended.sections.insert(extended.sections.end(), bridge.begin(), bridge.end());
         }
         extended.sections.insert(extended.sections.end(), tail.begin(), tail.end());
