@@ -1,6 +1,8 @@
 #include "Synthetic_shapes.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/boost/graph/generators.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 
 #include <algorithm>
@@ -518,6 +520,21 @@ Mesh box(const Point_3& center, double along_x, double along_y, double along_z)
   return sweep(rectangle(along_y, along_x), straight_axis(center - half, center + half), options);
 }
 
+Mesh ellipsoid(const Point_3& center, double along_x, double along_y, double along_z)
+{
+  // an icosahedron refined by Loop subdivision, 5,120 faces of near equal size, pushed
+  // out onto the ellipsoid
+  Mesh mesh;
+  CGAL::make_icosahedron(mesh, Point_3(0, 0, 0), 1.);
+  CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(4));
+  for (auto v : vertices(mesh)) {
+    const Vector_3 d = mesh.point(v) - CGAL::ORIGIN;
+    const Vector_3 u = d / std::sqrt(d.squared_length());
+    mesh.point(v) = center + Vector_3(along_x * u.x(), along_y * u.y(), along_z * u.z());
+  }
+  return mesh;
+}
+
 // -- The catalogue ---------------------------------------------------------------------
 
 namespace {
@@ -817,6 +834,24 @@ Labeled_shape finned_body(const std::string& name, double thickness, double span
                         {"body", "dorsal_fin", "left_fin", "right_fin"});
 }
 
+// An ellipsoid body, 0.8 long along x and 0.8 / `elongation` across, with four limbs of
+// radius `limb_radius` leaving it downwards and sideways, like a teddy bear's.
+Labeled_shape limbed_body(const std::string& name, double elongation, double limb_radius)
+{
+  const double half_length = 0.4, half_width = half_length / elongation;
+  std::vector<Mesh> parts;
+  parts.push_back(ellipsoid(Point_3(0, 0, 0), half_length, half_width, half_width));
+  for (double x : {0.6 * half_length, -0.6 * half_length})
+    for (double y : {1., -1.}) {
+      const Vector_3 out = Vector_3(0.3 * x / half_length, 0.7 * y, -0.65);
+      const Point_3 inner(x, 0.4 * y * half_width, -0.4 * half_width);
+      parts.push_back(tube(inner, inner + out * ((0.6 * half_width + 0.45) / std::sqrt(out.squared_length())),
+                           limb_radius, 24));
+    }
+  return union_of_parts(name, std::move(parts),
+                        {"body", "front_left_limb", "front_right_limb", "back_left_limb", "back_right_limb"});
+}
+
 }  // namespace
 
 const std::vector<Catalogue_entry>& proportions_catalogue_entries()
@@ -838,6 +873,13 @@ const std::vector<Catalogue_entry>& proportions_catalogue_entries()
     for (const auto& [thickness, span] : std::vector<std::pair<double, double>>{{0.015, 0.15}, {0.015, 0.3}, {0.04, 0.2}}) {
       const std::string name = named("finned_body", {thickness, span});
       all.push_back({name, [name, thickness = thickness, span = span] { return finned_body(name, thickness, span); }});
+    }
+    const std::vector<std::pair<double, double>> limbed = {{1., 0.06}, {1.3, 0.08}, {1.6, 0.1}};
+    for (const auto& [elongation, radius] : limbed) {
+      const std::string name = named("limbed_body", {elongation, radius});
+      all.push_back({name, [name, elongation = elongation, radius = radius] {
+                       return limbed_body(name, elongation, radius);
+                     }});
     }
     return all;
   }();

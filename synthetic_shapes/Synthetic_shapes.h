@@ -130,6 +130,10 @@ Mesh difference(Mesh solid, Mesh hole);
 /// triangulated finely enough to be sliced (a rectangle swept along z).
 Mesh box(const Point_3& center, double along_x, double along_y, double along_z);
 
+/// The ellipsoid of the given semi-axes along x, y and z centred on `center`, closed,
+/// triangulated evenly (a subdivided icosahedron).
+Mesh ellipsoid(const Point_3& center, double along_x, double along_y, double along_z);
+
 // -- The catalogue -------------------------------------------------------------------
 // Sizes: every shape fits in a box of diagonal about 1 to 3; none is normalized.
 
@@ -166,7 +170,9 @@ const std::vector<Catalogue_entry>& catalogue_entries();
 /// - `rod_on_drum_*`: a thin rod standing on a wide, short drum (2 parts);
 /// - `peg_on_plate_*`: a thin peg standing on a flat plate (2 parts);
 /// - `paddle_*`: a flat blade with a handle in its plane (2 parts);
-/// - `finned_body_*`: an elongated body with a dorsal fin and two side fins (4 parts).
+/// - `finned_body_*`: an elongated body with a dorsal fin and two side fins (4 parts);
+/// - `limbed_body_*`: an ellipsoid body, from round to elongated, with four limbs (5
+///   parts: a body that no cylinder describes is a part of its own).
 /// Their names end with the varied dimension in thousandths of the unit.
 const std::vector<Catalogue_entry>& proportions_catalogue_entries();
 /// Every shape of `proportions_catalogue_entries()`, made.

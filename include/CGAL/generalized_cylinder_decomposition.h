@@ -82,8 +82,8 @@ in the input's coordinates.
        package's parameters (`description_length`, `profile_weight`, `tolerance`,
        `cylindricity_threshold`, `cylindricity_measure`, `cover_solver`,
        `overlapping_cover`, `boundary_refinement`, `joint_pricing`, `joint_measurement`,
-       `generalized_cylinders`, `statistics`) to chain the others in any order; a chain of
-       CGAL's parameters alone is accepted too.
+       `joint_parts`, `step_splitting`, `generalized_cylinders`, `statistics`) to chain
+       the others in any order; a chain of CGAL's parameters alone is accepted too.
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_samples}
@@ -159,6 +159,25 @@ in the input's coordinates.
                           it); if not, only the pieces' own sections are measured and a
                           chain pays nothing for how its profiles change inside the joint
                           (for ablations)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{joint_parts}
+    \cgalParamDescription{whether each joint is also a candidate part of its own, described
+                          by sections along its longest principal axis and priced as the
+                          simplest cylinder plus the area those sections leave undescribed
+                          (the paper's section 7 makes a region no cylinder describes, as a
+                          sphere, a part); if not, every joint goes to a neighbouring part,
+                          as this package did before (for ablations)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{step_splitting}
+    \cgalParamDescription{whether each part of the cover is cut where its profile steps
+                          (its radius changes by a tenth or more between two dense profiles,
+                          and little on either side), before its boundaries are refined
+                          (beyond the paper, whose measure prices a step by less than a second
+                          axis); done with `boundary_refinement` only}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

@@ -482,11 +482,65 @@ TEST(Decomposition, AChainThroughAWideJointIsMeasuredAcrossIt)
     for (std::size_t part : left) both += right.count(part);
     return both;
   };
-  const Decomposed measured = decompose(shape.mesh);
-  const Decomposed unmeasured = decompose(shape.mesh, CGAL::parameters::joint_measurement(false));
+  // the drum a part of its own (joint_parts, the default) is another way for no chain to
+  // take both halves, so the measurement alone is compared without it
+  const Decomposed by_default = decompose(shape.mesh);
+  const Decomposed measured = decompose(shape.mesh, CGAL::parameters::joint_parts(false));
+  const Decomposed unmeasured = decompose(shape.mesh, CGAL::parameters::joint_measurement(false).joint_parts(false));
   std::printf("rod through drum: %zu parts measured across the joint, %zu not\n", measured.parts, unmeasured.parts);
+  EXPECT_EQ(spanning(by_default), 0u);
   EXPECT_EQ(spanning(measured), 0u);
   EXPECT_EQ(spanning(unmeasured), 1u);
+}
+
+// A round body that four limbs leave: no cylinder describes the body (its local
+// cylinders, as long as it is wide, are no cylinders), so it is a joint between the
+// limbs. By default it is a part of its own; with joint_parts(false) it goes to one of
+// the limbs, which pays for its area.
+TEST(Decomposition, ABodyNoCylinderDescribesIsAPartOfItsOwn)
+{
+  const auto& entries = Synthetic_shapes::proportions_catalogue_entries();
+  const auto entry = std::find_if(entries.begin(), entries.end(),
+                                  [](const auto& e) { return e.name == "limbed_body_1000_060"; });
+  ASSERT_NE(entry, entries.end());
+  const Synthetic_shapes::Labeled_shape shape = entry->make();
+  const Decomposed parts = decompose(shape.mesh);
+  const Decomposed absorbed = decompose(shape.mesh, CGAL::parameters::joint_parts(false));
+  const double parts_error = Segmentation_metrics::rand_index_error(parts.labels, ground_truth(shape));
+  const double absorbed_error = Segmentation_metrics::rand_index_error(absorbed.labels, ground_truth(shape));
+  std::printf("limbed body: %zu parts, 1 - Rand index %.4f; without joint parts %zu, %.4f\n", parts.parts,
+              parts_error, absorbed.parts, absorbed_error);
+  const auto joint_parts = [](const Decomposed& d) {
+    return std::count_if(d.cylinders.begin(), d.cylinders.end(),
+                         [](const auto& c) { return c.chained_cylinders == 0; });
+  };
+  EXPECT_EQ(parts.parts, 5u);
+  EXPECT_EQ(joint_parts(parts), 1);
+  EXPECT_LT(parts_error, 0.08);
+  EXPECT_EQ(joint_parts(absorbed), 0);
+  EXPECT_GT(absorbed_error, 0.12);
+}
+
+// A shaft that narrows at a shoulder: the measure prices the step by the control profiles
+// around it, less than a second axis costs, so the cover keeps the shaft whole; by
+// default (step_splitting) the part is cut at the step.
+TEST(Decomposition, AStepInTheProfileCutsThePart)
+{
+  using Synthetic_shapes::circle;
+  using Synthetic_shapes::straight_axis;
+  std::vector<Mesh> parts = {Synthetic_shapes::sweep(circle(0.2), straight_axis({0, 0, 0}, {0, 0, 0.7})),
+                             Synthetic_shapes::sweep(circle(0.14), straight_axis({0, 0, 0.65}, {0, 0, 1.4}))};
+  const Synthetic_shapes::Labeled_shape shape =
+      Synthetic_shapes::union_of_parts("stepped_shaft", std::move(parts), {"wide", "narrow"});
+  const Decomposed cut = decompose(shape.mesh);
+  const Decomposed whole = decompose(shape.mesh, CGAL::parameters::step_splitting(false));
+  const double cut_error = Segmentation_metrics::rand_index_error(cut.labels, ground_truth(shape));
+  std::printf("stepped shaft: %zu parts, 1 - Rand index %.4f; without step splitting %zu\n", cut.parts, cut_error,
+              whole.parts);
+  EXPECT_EQ(cut.parts, 2u);
+  EXPECT_LT(cut_error, 0.05);
+  EXPECT_EQ(whole.parts, 1u);
+  for (const auto& part : cut.cylinders) EXPECT_TRUE(part.is_measured);
 }
 
 TEST(Decomposition, BadInputRaisesInvalidInput)

@@ -100,6 +100,8 @@ json parameters_json(const Decomposition_options& options)
           {"boundary_refinement", options.boundary_refinement},
           {"joint_pricing", options.joint_pricing},
           {"joint_measurement", options.joint_measurement},
+          {"joint_parts", options.joint_parts},
+          {"step_splitting", options.step_splitting},
           {"threads", options.threads}};
 }
 

@@ -55,6 +55,10 @@ void add_decomposition_options(CLI::App& command, Decomposition_options& options
   command.add_flag("!--no-joint-pricing", options.joint_pricing, "candidates take the joints they border for free");
   command.add_flag("!--no-joint-measurement", options.joint_measurement,
                    "a chain through a joint is measured on its pieces' sections alone, none cut across the joint");
+  command.add_flag("!--no-joint-parts", options.joint_parts,
+                   "no joint is a part of its own: every joint goes to a neighbouring part");
+  command.add_flag("!--no-step-splitting", options.step_splitting,
+                   "no part is cut where its profile steps (the paper's behaviour)");
   command.add_option("--threads", options.threads, "threads of the parallel stages (0: all the machine has)")
       ->capture_default_str();
 }
@@ -84,6 +88,8 @@ std::vector<std::string> as_arguments(const Decomposition_options& options)
   if (!options.boundary_refinement) arguments.push_back("--no-boundary-refinement");
   if (!options.joint_pricing) arguments.push_back("--no-joint-pricing");
   if (!options.joint_measurement) arguments.push_back("--no-joint-measurement");
+  if (!options.joint_parts) arguments.push_back("--no-joint-parts");
+  if (!options.step_splitting) arguments.push_back("--no-step-splitting");
   return arguments;
 }
 

@@ -27,6 +27,8 @@ struct Decomposition_options
   bool boundary_refinement = true;
   bool joint_pricing = true;
   bool joint_measurement = true;
+  bool joint_parts = true;
+  bool step_splitting = true;
   unsigned int threads = 0;  // 0: as many as TBB takes
 };
 

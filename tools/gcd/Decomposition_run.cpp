@@ -50,6 +50,8 @@ bool run_stages(Decomposed_mesh& result, const Decomposition_options& options, P
                        .random_seed(options.seed)
                        .joint_pricing(options.joint_pricing)
                        .joint_measurement(options.joint_measurement)
+                       .joint_parts(options.joint_parts)
+                       .step_splitting(options.step_splitting)
                        .callback(callback));
   const auto stage = [&progress](const char* name, const auto& work) {
     progress.set_stage(name);

@@ -19,6 +19,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/bounding_box_diagonal.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/polyline.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/principal_axis.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/3_sampling/surface_samples.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/4_local_cylinders/local_cylinders.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/better_descriptions.h>
@@ -28,12 +29,15 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/6_blocks_and_joints/containment.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/7_candidates/candidates.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/boundary_refinement.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/profile_steps.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/tags.h>
+
+#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +70,7 @@ struct Pipeline_parameters
   Building_block_parameters blocks;
   Candidate_parameters candidates;
   Boundary_refinement_parameters boundaries;
+  Profile_step_parameters steps;
 };
 
 // The measure of the decomposition: the one given as a named parameter; else, for the
@@ -169,7 +174,8 @@ public:
   \param np the named parameters of `CGAL::generalized_cylinder_decomposition()` that the
          stages take: `number_of_samples`, `random_seed`, `cylindricity_threshold`,
          `description_length`, `profile_weight`, `tolerance`, `cylindricity_measure`,
-         `joint_pricing`, `joint_measurement`, `callback`, `vertex_point_map` and
+         `joint_pricing`, `joint_measurement`, `joint_parts`, `step_splitting`, `callback`,
+         `vertex_point_map` and
          `geom_traits`; the others are ignored
 
   \throws Invalid_input for a mesh without faces or extent, a face that is not a
@@ -376,6 +382,9 @@ private:
         choose_parameter(get_parameter(np, internal_np::gcd_joint_pricing), p.candidates.price_joints);
     p.candidates.measure_joints =
         choose_parameter(get_parameter(np, internal_np::gcd_joint_measurement), p.candidates.measure_joints);
+    p.candidates.joint_parts =
+        choose_parameter(get_parameter(np, internal_np::gcd_joint_parts), p.candidates.joint_parts);
+    p.steps.split = choose_parameter(get_parameter(np, internal_np::gcd_step_splitting), p.steps.split);
     if (p.number_of_samples == 0 || !(p.local.cylindricity_threshold > 0.))
       throw Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range: number_of_samples "
                           "must be at least 1 and cylindricity_threshold positive");
@@ -424,6 +433,7 @@ private:
       }
       const double scale = chosen_area > 0. && mesh_area > 0. ? joint_area / chosen_area / mesh_area : 0.;
       for (double& w : s.weights) w *= scale;
+      s.axis = internal::longest_principal_axis(joint.faces, centroid_, area_);
       samples.push_back(std::move(s));
     }
     return samples;
@@ -530,15 +540,64 @@ private:
     gc.cylindricity = description.cost;
     gc.joint_cost = candidate.cost - description.cost;
     gc.chained_cylinders = description.cylinders.size();
+    describe(gc, e);
+    return gc;
+  }
+
+  // the axis, profiles and terms of `gc` from the evaluation `e` of its sections
+  static void describe(Part& gc, const typename Measure::Evaluation& e)
+  {
     gc.is_measured = e.is_valid;
-    if (!e.is_valid) return gc;
+    gc.axis.clear();
+    gc.axis_control_points.clear();
+    gc.control_sections.clear();
+    gc.control_profiles.clear();
+    if (!e.is_valid) return;
     gc.axis = e.axis;
     gc.axis_control_points = e.axis_control_points;
     for (std::size_t i : e.control_profile_indices) gc.control_sections.push_back(e.sections[i]);
     gc.control_profiles = e.rectified_control_profiles;
     gc.straightness = e.straightness;
     gc.profile_variation = e.profile_variation;
-    return gc;
+  }
+
+  // Cuts each part at the steps of its profiles (see profile_steps.h), before the
+  // boundaries are refined: the faces go to the piece of their nearest profile, and each
+  // piece is described and priced by its own profiles, measured. The first piece keeps
+  // the part's id, the others are added after the parts; `profiles` follows.
+  void split_at_steps(std::vector<Part>& parts, std::vector<internal::Part_profiles>& profiles,
+                      std::vector<std::size_t>& face_part) const
+  {
+    const std::size_t count = parts.size();
+    for (std::size_t part = 0; part < count; ++part) {
+      const std::vector<std::size_t> steps = internal::profile_steps(profiles[part], parameters_.steps);
+      if (steps.empty()) continue;
+      const internal::Part_profiles whole = profiles[part];
+      const Part original = parts[part];
+      const auto& description = candidates_.descriptions[candidates_.candidates[part_candidates_[part]].description];
+      const auto& sections = description.evaluation.sections;
+      std::vector<std::size_t> piece_of_profile(whole.axis_points.size());
+      for (std::size_t s = 0, from = 0; s <= steps.size(); ++s) {
+        const std::size_t to = s < steps.size() ? steps[s] + 1 : whole.axis_points.size();
+        const std::size_t id = s == 0 ? part : parts.size();
+        if (s > 0) {
+          parts.push_back(original);
+          profiles.emplace_back();
+        }
+        profiles[id] = internal::profile_range(whole, from, to);
+        const auto e = internal::measure_cross_sections(
+            measure_, boost::make_iterator_range(sections.begin() + std::ptrdiff_t(from),
+                                                 sections.begin() + std::ptrdiff_t(to)),
+            normalization_length_);
+        parts[id].cylindricity = e.is_valid ? e.cylindricity : parameters_.candidates.unmeasured_cost;
+        parts[id].joint_cost = 0.;
+        describe(parts[id], e);
+        std::fill(piece_of_profile.begin() + std::ptrdiff_t(from), piece_of_profile.begin() + std::ptrdiff_t(to), id);
+        from = to;
+      }
+      for (std::size_t f = 0; f < face_part.size(); ++f)
+        if (face_part[f] == part) face_part[f] = piece_of_profile[internal::nearest_profile(whole, centroid_[f])];
+    }
   }
 
   const TriangleMesh& tm_;
@@ -671,6 +730,7 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
     std::vector<internal::Part_profiles> profiles;
     for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
+    if (parameters_.steps.split) split_at_steps(parts, profiles, refined);
     internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
         tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
         .refine(refined, profiles);

@@ -19,7 +19,7 @@ struct Decomposition_parameters
   std::size_t samples;
   unsigned int seed;
   double tau, C, alpha, epsilon;
-  bool overlapping, boundary_refinement, joint_pricing, joint_measurement;
+  bool overlapping, boundary_refinement, joint_pricing, joint_measurement, joint_parts, step_splitting;
 };
 
 py::dict statistics_dict(const GCD::Decomposition_statistics& s)
@@ -63,6 +63,8 @@ GCD::Decomposition_statistics run(Decomposition_result& result, const Decomposit
                       .boundary_refinement(p.boundary_refinement)
                       .joint_pricing(p.joint_pricing)
                       .joint_measurement(p.joint_measurement)
+                      .joint_parts(p.joint_parts)
+                      .step_splitting(p.step_splitting)
                       .number_of_samples(p.samples)
                       .random_seed(p.seed)
                       .generalized_cylinders(std::back_inserter(result.parts))
@@ -78,7 +80,8 @@ GCD::Decomposition_statistics run(Decomposition_result& result, const Decomposit
 Decomposition_result decompose(const py::array& vertices, const py::array& faces, std::size_t samples,
                                unsigned int seed, double tau, double C, double alpha, double epsilon,
                                bool overlapping, bool boundary_refinement, bool joint_pricing,
-                               bool joint_measurement, const py::object& threads, const py::object& progress)
+                               bool joint_measurement, bool joint_parts, bool step_splitting, const py::object& threads,
+                               const py::object& progress)
 {
   Run_control control(progress, threads);
   Decomposition_result result;
@@ -86,7 +89,8 @@ Decomposition_result decompose(const py::array& vertices, const py::array& faces
   result.part = result.mesh->add_property_map<Mesh::Face_index, std::size_t>("f:part", 0).first;
   const GCD::Decomposition_statistics statistics =
       run(result,
-          {samples, seed, tau, C, alpha, epsilon, overlapping, boundary_refinement, joint_pricing, joint_measurement},
+          {samples, seed, tau, C, alpha, epsilon, overlapping, boundary_refinement, joint_pricing, joint_measurement,
+           joint_parts, step_splitting},
           control);
   control.raise_if_stopped();
   if (statistics.cancelled) throw Cancelled();
@@ -188,7 +192,7 @@ void add_decomposition_binding(py::module_& module)
   module.def("_decompose", &decompose, py::arg("vertices"), py::arg("faces"), py::arg("samples"), py::arg("seed"),
              py::arg("tau"), py::arg("C"), py::arg("alpha"), py::arg("epsilon"), py::arg("overlapping"),
              py::arg("boundary_refinement"), py::arg("joint_pricing"), py::arg("joint_measurement"),
-             py::arg("threads"), py::arg("progress"));
+             py::arg("joint_parts"), py::arg("step_splitting"), py::arg("threads"), py::arg("progress"));
 }
 
 }  // namespace gcd_python

@@ -24,18 +24,23 @@
 //   `measure_joints`, the joints' sections are left out, and a chain pays only for the
 //   jump between its pieces' profiles. A chain is kept, and grown further, only while it
 //   is cheaper than its pieces apart: criterion (5) again.
-// - A joint is not a candidate alone: each candidate may take any of the joints it
-//   borders, bridged or not, and pays for each by how badly its description fits the
-//   joint: the area of the joint farther from the candidate's profiles than a section
-//   spacing or so, at `unmeasured_cost` for the whole mesh's area. Area that no cylinder
-//   describes is never free, and a joint goes to the neighbour whose profiles it
-//   continues (the outer wall of a cup to the inner wall's cylinder, not to the handle).
-//   A joint that borders no block (a shape with no cylinder at all) is a part by itself,
-//   at `unmeasured_cost`; and where the candidates admit no cover at all, the
-//   decomposition makes every joint such a part and solves again (Decomposition::solve).
+// - Each candidate may take any of the joints it borders, bridged or not, and pays for
+//   each by how badly its description fits the joint: the area of the joint farther from
+//   the candidate's profiles than a section spacing or so, at `unmeasured_cost` for the
+//   whole mesh's area. Area that no cylinder describes is never free, and a joint goes to
+//   the neighbour whose profiles it continues (the outer wall of a cup to the inner
+//   wall's cylinder, not to the handle).
+// - A joint is also a candidate alone (paper section 7: a region no cylinder describes,
+//   a sphere, is a part): described by sections along its own longest principal axis,
+//   and priced as the simplest cylinder with their profile plus the area they leave
+//   undescribed (see add_joint_parts). A joint that borders no block (a shape with no
+//   cylinder at all) is a part by itself, at `unmeasured_cost`; and where the candidates
+//   admit no cover at all, the decomposition makes every joint such a part and solves
+//   again (Decomposition::solve).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/parallel_loop.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/axis_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/Measured_cylinder.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/5_merging/merged_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/6_blocks_and_joints/building_blocks.h>
@@ -68,6 +73,11 @@ struct Candidate_parameters
   /// of a joint is described by it, and from which it is not described at all
   double described_distance = 1.;
   double undescribed_distance = 3.;
+  /// whether each joint that borders blocks is also a candidate alone, described by its
+  /// own sections along its longest principal axis and priced as the simplest cylinder
+  /// plus its undescribed area (the named parameter `joint_parts`); without, a joint
+  /// always goes to a neighbour
+  bool joint_parts = true;
   /// whether a chain is measured on sections cut across its joints too, along the
   /// Hermite curve between its pieces' ends (the paper's joint GC); without, only the
   /// pieces' own sections are measured (the named parameter `joint_measurement`, for
@@ -81,6 +91,7 @@ struct Joint_samples
 {
   std::vector<Vec3> points;
   std::vector<double> weights;
+  std::vector<Vec3> axis;  // the joint's longest principal axis, end to end; empty if none
 };
 
 template <class GeomTraits, class Evaluation>
@@ -214,6 +225,7 @@ public:
       add_with_joints(piece.description, piece.blocks, {}, piece.joints);
     }
     make_chains();
+    if (parameters_.joint_parts) add_joint_parts();
     for (std::uint32_t j = 0; j < bb_.joints.size(); ++j)
       if (bb_.joint_blocks[j].empty()) {
         Description d;
@@ -269,6 +281,101 @@ private:
     }
   }
 
+  // The sections of joint `j` alone: cut along its longest principal axis a section
+  // spacing apart, each clipped to the joint (see clip_to_faces), in order along the axis.
+  Sections joint_sections(std::uint32_t j) const
+  {
+    const std::vector<std::size_t>& faces = bb_.joints[j].faces;
+    const auto take = [&](const typename Slicer::Profile& profile, Dense_section<Geom_traits>& section) {
+      return clip_to_faces(profile, [&](std::size_t f) { return std::binary_search(faces.begin(), faces.end(), f); },
+                           section);
+    };
+    Sections sections;
+    for (const Axis_sample& sample : resample_axis(joint_samples_[j].axis, section_spacing_, 3, 512)) {
+      Dense_section<Geom_traits> section;
+      if (cut_dense_section_taking<Slicer, Geom_traits>(slicer_, sample.point, sample.tangent, section, take))
+        sections.push_back(std::move(section));
+    }
+    orient_along_axis(sections);
+    return sections;
+  }
+
+  // What the measure charges the simplest cylinder with the profile of `section`: the
+  // profile itself again, a section spacing along a straight axis.
+  double simplest_cost(const Dense_section<Geom_traits>& section) const
+  {
+    using Vector_3 = typename Geom_traits::Vector_3;
+    const Vec3 step = scale(normalized(to_array(section.section.axis_direction)), section_spacing_);
+    Sections two{section, section};
+    const Vector_3 shift(step[0], step[1], step[2]);
+    for (auto& point : two[1].section.points) point = point + shift;
+    two[1].section.axis_point = two[1].section.axis_point + shift;
+    const Evaluation e = measure_sections(measure_, two, normalization_length_);
+    return e.is_valid ? e.cylindricity : parameters_.unmeasured_cost;
+  }
+
+  // Each joint that borders blocks as a part of its own (paper section 7: the regions no
+  // cylinder describes, as spheres, are parts of the decomposition): described by its own
+  // sections, and priced as the simplest cylinder with their profile, plus (as its joint
+  // cost) its area that they do not describe, as any candidate pays for a joint. The
+  // measure does not price its shape, which no cylinder describes: a body that limbs
+  // leave, or a head on it, would otherwise go to one of its limbs, at the cost of its
+  // area. A joint of a tenth of the area, undescribed by its neighbours, costs them about
+  // as much as it costs alone.
+  void add_joint_parts()
+  {
+    std::vector<Evaluation> evaluations(bb_.joints.size());
+    std::vector<double> costs(bb_.joints.size(), 0.), undescribed(bb_.joints.size(), 0.);
+    parallel_loop<ConcurrencyTag>(bb_.joints.size(), [&](std::size_t j) {
+      if (bb_.joint_blocks[j].empty() || joint_samples_[j].axis.size() < 2) return;
+      const Sections sections = joint_sections(std::uint32_t(j));
+      if (sections.size() < 2) return;
+      evaluations[j] = measure_sections(measure_, sections, normalization_length_);
+      if (!evaluations[j].is_valid) return;
+      std::vector<Vec3> points;
+      for (const auto& section : sections)
+        for (const auto& point : section.section.points) points.push_back(to_array(point));
+      costs[j] = simplest_cost(sections[sections.size() / 2]);
+      undescribed[j] = undescribed_share(joint_samples_[j], {&points});
+    });
+    for (std::uint32_t j = 0; j < bb_.joints.size(); ++j) {
+      if (!evaluations[j].is_valid) continue;
+      Description d;
+      d.joints = {j};
+      d.cost = costs[j];
+      d.evaluation = std::move(evaluations[j]);
+      result_.descriptions.push_back(std::move(d));
+      description_pieces_.emplace_back();
+      joint_cost_of_.emplace(std::make_pair(result_.descriptions.size() - 1, j), undescribed[j]);
+      add_candidate(result_.descriptions.size() - 1, {}, {j});
+    }
+  }
+
+  // Writes into `section` the part of `profile` on the faces `keep` accepts, the parts
+  // left out bridged by a chord; false when that is less than half of it.
+  template <class Keep>
+  bool clip_to_faces(const typename Slicer::Profile& profile, const Keep& keep,
+                     Dense_section<Geom_traits>& section) const
+  {
+    auto& points = section.section.points;
+    section.section.closed = profile.closed;
+    double length = 0., kept_length = 0.;
+    for (std::size_t i = 0; i < profile.number_of_segments(); ++i) {
+      const std::size_t f = get(slicer_.face_index_map(), profile.faces[i]);
+      const double segment_length =
+          std::sqrt(CGAL::to_double(CGAL::squared_distance(profile.points[i], profile.segment_target(i))));
+      length += segment_length;
+      if (!keep(f)) continue;
+      kept_length += segment_length;
+      if (points.empty() || !(points.back() == profile.points[i])) points.push_back(profile.points[i]);
+      points.push_back(profile.segment_target(i));
+      section.faces.push_back(f);
+    }
+    if (points.size() > 1 && points.back() == points.front()) points.pop_back();
+    sort_unique(section.faces);
+    return points.size() >= 3 && kept_length >= 0.5 * length;
+  }
+
   // The candidate of `description` with the blocks and bridged joints, and with each
   // allowed subset of the other joints it borders.
   void add_with_joints(std::size_t description, const std::vector<std::uint32_t>& blocks,
@@ -318,38 +425,45 @@ private:
     result_.candidates.push_back(std::move(candidate));
   }
 
-  // What taking joint `j` costs the candidates of `description`: each point of the joint
-  // costs its share of the area, scaled from 0 where the description's profiles pass
-  // within `described_distance` section spacings of it to 1 from `undescribed_distance`.
-  // A joint that is a part by itself (no pieces) already costs `unmeasured_cost`.
+  // What taking joint `j` costs the candidates of `description`: its share of the area
+  // that the description's profiles do not describe (see undescribed_share), all of it
+  // for a description the measure could not describe. A joint part (no pieces) pays
+  // what add_joint_parts found, or nothing for a joint that borders no block, which its
+  // description already prices.
   double joint_cost(std::size_t description, std::uint32_t j)
   {
-    if (!parameters_.price_joints || description_pieces_[description].empty()) return 0.;
+    if (!parameters_.price_joints) return 0.;
     const auto key = std::make_pair(description, j);
     const auto found = joint_cost_of_.find(key);
     if (found != joint_cost_of_.end()) return found->second;
-    const Joint_samples& samples = joint_samples_[j];
-    const bool measured = result_.descriptions[description].evaluation.is_valid;
-    double share = 0.;
-    for (std::size_t i = 0; i < samples.points.size(); ++i)
-      share += samples.weights[i] * (measured ? badness(samples.points[i], description_pieces_[description]) : 1.);
-    const double cost = parameters_.unmeasured_cost * share;
+    if (description_pieces_[description].empty()) return 0.;
+    std::vector<const std::vector<Vec3>*> profiles;
+    if (result_.descriptions[description].evaluation.is_valid)
+      for (std::size_t p : description_pieces_[description]) profiles.push_back(&pieces_[p].profile_points);
+    const double cost = undescribed_share(joint_samples_[j], profiles);
     joint_cost_of_.emplace(key, cost);
     return cost;
   }
 
-  // 0 for a point the profiles of `pieces` describe, up to 1 for one they do not
-  double badness(const Vec3& point, const std::vector<std::size_t>& pieces) const
+  // `unmeasured_cost` times the share of the mesh's area, among the points of `samples`,
+  // that the profile points `profiles` do not describe: each point counts for its weight,
+  // scaled from 0 where the profiles pass within `described_distance` section spacings of
+  // it to 1 from `undescribed_distance`.
+  double undescribed_share(const Joint_samples& samples, const std::vector<const std::vector<Vec3>*>& profiles) const
   {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t p : pieces)
-      for (const Vec3& q : pieces_[p].profile_points) {
-        const Vec3 d = sub(point, q);
-        nearest = std::min(nearest, dot(d, d));
-      }
-    const double distance = std::sqrt(nearest) / section_spacing_;
     const double span = parameters_.undescribed_distance - parameters_.described_distance;
-    return std::clamp((distance - parameters_.described_distance) / span, 0., 1.);
+    double share = 0.;
+    for (std::size_t i = 0; i < samples.points.size(); ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const std::vector<Vec3>* points : profiles)
+        for (const Vec3& q : *points) {
+          const Vec3 d = sub(samples.points[i], q);
+          nearest = std::min(nearest, dot(d, d));
+        }
+      const double distance = std::sqrt(nearest) / section_spacing_;
+      share += samples.weights[i] * std::clamp((distance - parameters_.described_distance) / span, 0., 1.);
+    }
+    return parameters_.unmeasured_cost * share;
   }
 
   // `sections` of a piece in the order that ends nearest to `toward` (or starts there).
@@ -381,23 +495,7 @@ private:
   bool clip_to(const typename Slicer::Profile& profile, const std::vector<std::uint32_t>& own,
                Dense_section<Geom_traits>& section) const
   {
-    auto& points = section.section.points;
-    section.section.closed = profile.closed;
-    double length = 0., kept_length = 0.;
-    for (std::size_t i = 0; i < profile.number_of_segments(); ++i) {
-      const std::size_t f = get(slicer_.face_index_map(), profile.faces[i]);
-      const double segment_length =
-          std::sqrt(CGAL::to_double(CGAL::squared_distance(profile.points[i], profile.segment_target(i))));
-      length += segment_length;
-      if (!on_joint_or_own(f, own)) continue;
-      kept_length += segment_length;
-      if (points.empty() || !(points.back() == profile.points[i])) points.push_back(profile.points[i]);
-      points.push_back(profile.segment_target(i));
-      section.faces.push_back(f);
-    }
-    if (points.size() > 1 && points.back() == points.front()) points.pop_back();
-    sort_unique(section.faces);
-    return points.size() >= 3 && kept_length >= 0.5 * length;
+    return clip_to_faces(profile, [&](std::size_t f) { return on_joint_or_own(f, own); }, section);
   }
 
   // The sections across the joint between `a` and `b`, cut along the Hermite curve between
