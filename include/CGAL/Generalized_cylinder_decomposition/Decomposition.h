@@ -261,12 +261,13 @@ public:
   std::vector<Part> parts(const Set_cover& cover, std::vector<std::size_t>& face_part);
 
   /*!
-  moves the boundaries between the parts of a cover without overlaps by a graph cut over
-  the faces near them (beyond the paper, which does no boundary optimization): each face
-  may go to a nearby part that describes it as well (it lies as near to the part's
-  profiles), and the cut moves to concave creases. Updates `face_part` and the faces of
-  `parts`; a part left with no face is removed, and the parts are numbered again in the
-  order of their first face.
+  cuts each part of a cover without overlaps where its profile steps (with the named
+  parameter `step_splitting`, each piece described by its own profiles), then moves the
+  boundaries between the parts by a graph cut over the faces near them (beyond the paper,
+  which does no boundary optimization): each face may go to a nearby part that describes
+  it as well (it lies as near to the part's profiles), and the cut moves to concave
+  creases. Updates `face_part` and `parts`; a part left with no face is removed, and the
+  parts are numbered again in the order of their first face.
 
   \pre `parts` and `face_part` are what `parts()` returned and set, for a cover whose
   parts do not overlap
@@ -727,10 +728,11 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
 {
   CGAL_precondition(parts.size() == part_candidates_.size());
   std::vector<std::size_t> refined = face_part;
+  std::vector<Part> pieces = parts;
   const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
     std::vector<internal::Part_profiles> profiles;
     for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
-    if (parameters_.steps.split) split_at_steps(parts, profiles, refined);
+    if (parameters_.steps.split) split_at_steps(pieces, profiles, refined);
     internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
         tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
         .refine(refined, profiles);
@@ -738,6 +740,7 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   });
   if (!done) return false;
   face_part = std::move(refined);
+  parts = std::move(pieces);
   reassign_faces(parts, face_part);
   statistics_.parts = parts.size();
   return true;
