@@ -83,6 +83,21 @@ struct Part_profiles
   double spacing = 0.;             // 0 for a part the measure could not describe
 };
 
+// The profile of `part` whose axis point is nearest to `point`; 0 for a part of none.
+inline std::size_t nearest_profile(const Part_profiles& part, const Vec3& point)
+{
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < part.axis_points.size(); ++k) {
+    const Vec3 d = sub(point, part.axis_points[k]);
+    if (dot(d, d) < best) {
+      best = dot(d, d);
+      nearest = k;
+    }
+  }
+  return nearest;
+}
+
 template <class TriangleMesh, class VertexPointMap, class FaceIndexMap>
 class Boundary_refinement
 {
@@ -221,19 +236,11 @@ private:
   {
     if (!(part.spacing > 0.) || part.axis_points.empty()) return parameters_.distance_cap;
     const Vec3& c = centroid_[f];
-    std::size_t nearest_profile = 0;
-    double nearest_axis = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < part.axis_points.size(); ++k) {
-      const Vec3 d = sub(c, part.axis_points[k]);
-      if (dot(d, d) < nearest_axis) {
-        nearest_axis = dot(d, d);
-        nearest_profile = k;
-      }
-    }
-    const double along = dot(sub(c, part.axis_points[nearest_profile]), part.directions[nearest_profile]);
-    const Vec3 in_plane = sub(c, scale(part.directions[nearest_profile], along));
+    const std::size_t k = nearest_profile(part, c);
+    const double along = dot(sub(c, part.axis_points[k]), part.directions[k]);
+    const Vec3 in_plane = sub(c, scale(part.directions[k], along));
     double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = part.begin[nearest_profile]; i < part.begin[nearest_profile + 1]; ++i) {
+    for (std::size_t i = part.begin[k]; i < part.begin[k + 1]; ++i) {
       const Vec3 d = sub(in_plane, part.points[i]);
       nearest = std::min(nearest, dot(d, d));
     }

@@ -22,7 +22,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -100,21 +99,6 @@ inline Part_profiles profile_range(const Part_profiles& part, std::size_t from, 
   }
   range.begin.push_back(range.points.size());
   return range;
-}
-
-// The profile of `part` whose axis point is nearest to `point`.
-inline std::size_t nearest_profile(const Part_profiles& part, const Vec3& point)
-{
-  std::size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < part.axis_points.size(); ++k) {
-    const Vec3 d = sub(point, part.axis_points[k]);
-    if (dot(d, d) < best) {
-      best = dot(d, d);
-      nearest = k;
-    }
-  }
-  return nearest;
 }
 
 }  // namespace internal
