@@ -3,13 +3,15 @@
 //   psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]
 //                 [--samples N] [--boundary-refinement on|off] [--joint-pricing on|off]
 //                 [--joint-measurement on|off] [--joint-parts on|off] [--step-splitting on|off]
+//                 [--waist-splitting on|off]
 //
 // (`psb_benchmark --segment METHOD OFF SEG SAMPLES REFINEMENT PRICING MEASUREMENT PARTS
-// STEPS` is what each child process runs.) `--samples`, `--boundary-refinement`,
-// `--joint-pricing`, `--joint-measurement`, `--joint-parts` and `--step-splitting` set the
-// decomposition's named parameters `number_of_samples`, `boundary_refinement`,
-// `joint_pricing`, `joint_measurement`, `joint_parts` and `step_splitting` (for trade-offs
-// and ablations); by default, the package's defaults.
+// STEPS WAISTS` is what each child process runs.) `--samples`, `--boundary-refinement`,
+// `--joint-pricing`, `--joint-measurement`, `--joint-parts`, `--step-splitting` and
+// `--waist-splitting` set the decomposition's named parameters `number_of_samples`,
+// `boundary_refinement`, `joint_pricing`, `joint_measurement`, `joint_parts`,
+// `step_splitting` and `waist_splitting` (for trade-offs and ablations); by default, the
+// package's defaults.
 // ROOT is laid out as ../shared/data/psb: off/<id>.off and seg/<id>/<id>_<k>.seg. Each
 // model is segmented by each method in a fresh process (so that its peak memory is its
 // own, its result does not depend on what ran before it, and a crash or hang of one
@@ -71,6 +73,7 @@ struct Gcd_settings
   bool joint_measurement = true;
   bool joint_parts = true;
   bool step_splitting = true;
+  bool waist_splitting = true;
 };
 
 bool on_or_off(const std::string& value)
@@ -111,12 +114,14 @@ Options parse(int argc, char** argv)
     else if (key == "--joint-measurement") o.gcd.joint_measurement = on_or_off(value);
     else if (key == "--joint-parts") o.gcd.joint_parts = on_or_off(value);
     else if (key == "--step-splitting") o.gcd.step_splitting = on_or_off(value);
+    else if (key == "--waist-splitting") o.gcd.waist_splitting = on_or_off(value);
     else throw std::invalid_argument("unknown option " + key);
   }
   if (o.data.empty() || o.out.empty())
     throw std::invalid_argument("usage: psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf] "
                                 "[--samples N] [--boundary-refinement on|off] [--joint-pricing on|off] "
-                                "[--joint-measurement on|off] [--joint-parts on|off] [--step-splitting on|off]");
+                                "[--joint-measurement on|off] [--joint-parts on|off] [--step-splitting on|off] "
+                                "[--waist-splitting on|off]");
   for (const auto& m : o.methods)
     if (m != "gcd" && m != "sdf" && m != "mcf") throw std::invalid_argument("unknown method " + m);
   if (o.ids.empty())
@@ -202,7 +207,8 @@ std::vector<std::size_t> segment(const std::string& method, const Gcd_settings& 
                         .joint_pricing(gcd.joint_pricing)
                         .joint_measurement(gcd.joint_measurement)
                         .joint_parts(gcd.joint_parts)
-                        .step_splitting(gcd.step_splitting);
+                        .step_splitting(gcd.step_splitting)
+                        .waist_splitting(gcd.waist_splitting);
     if (gcd.samples == 0) CGAL::generalized_cylinder_decomposition(mesh, map, np);
     else CGAL::generalized_cylinder_decomposition(mesh, map, np.number_of_samples(gcd.samples));
     stages = {statistics.sampling_seconds,       statistics.local_cylinder_seconds, statistics.merging_seconds,
@@ -260,10 +266,12 @@ Run run_in_child(const std::string& method, const Gcd_settings& gcd, const fs::p
 {
   const std::string samples = std::to_string(gcd.samples), refinement = gcd.boundary_refinement ? "on" : "off",
                     pricing = gcd.joint_pricing ? "on" : "off", measurement = gcd.joint_measurement ? "on" : "off",
-                    parts = gcd.joint_parts ? "on" : "off", steps = gcd.step_splitting ? "on" : "off";
+                    parts = gcd.joint_parts ? "on" : "off", steps = gcd.step_splitting ? "on" : "off",
+                    waists = gcd.waist_splitting ? "on" : "off";
   const Child_process::Result child = Child_process::run_this_program(
       "psb_benchmark",
-      {"--segment", method, off.string(), seg.string(), samples, refinement, pricing, measurement, parts, steps},
+      {"--segment", method, off.string(), seg.string(), samples, refinement, pricing, measurement, parts, steps,
+       waists},
       900);
   Run run;
   run.ok = child.ok;
@@ -436,11 +444,11 @@ void write_summaries(const fs::path& out, const Sums_by_group& sums)
 
 int main(int argc, char** argv)
 {
-  if (argc == 11 && std::string(argv[1]) == "--segment")
+  if (argc == 12 && std::string(argv[1]) == "--segment")
     return segment_in_this_process(
         argv[2], argv[3], argv[4],
         Gcd_settings{std::stoul(argv[5]), on_or_off(argv[6]), on_or_off(argv[7]), on_or_off(argv[8]),
-                     on_or_off(argv[9]), on_or_off(argv[10])});
+                     on_or_off(argv[9]), on_or_off(argv[10]), on_or_off(argv[11])});
   Options options;
   try {
     options = parse(argc, argv);

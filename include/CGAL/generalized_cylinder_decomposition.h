@@ -82,8 +82,9 @@ in the input's coordinates.
        package's parameters (`description_length`, `profile_weight`, `tolerance`,
        `cylindricity_threshold`, `cylindricity_measure`, `cover_solver`,
        `overlapping_cover`, `boundary_refinement`, `joint_pricing`, `joint_measurement`,
-       `joint_parts`, `step_splitting`, `generalized_cylinders`, `statistics`) to chain
-       the others in any order; a chain of CGAL's parameters alone is accepted too.
+       `joint_parts`, `step_splitting`, `waist_splitting`, `generalized_cylinders`,
+       `statistics`) to chain the others in any order; a chain of CGAL's parameters alone
+       is accepted too.
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_samples}
@@ -178,6 +179,17 @@ in the input's coordinates.
                           and little on either side), before its boundaries are refined
                           (beyond the paper, whose measure prices a step by less than a second
                           axis); done with `boundary_refinement` only}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{waist_splitting}
+    \cgalParamDescription{whether each part of the cover is cut at its waists, where it
+                          narrows and widens again (a profile 12% or more narrower than the
+                          largest radius two consecutive profiles reach on each side of it:
+                          a neck, the bridge of a pair of glasses), before its boundaries are
+                          refined (beyond the paper, whose measure prices a smooth waist as a
+                          varying profile and keeps a region no cylinder describes whole);
+                          done with `boundary_refinement` only}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

@@ -107,6 +107,12 @@ std::vector<std::size_t> ground_truth(const Synthetic_shapes::Labeled_shape& sha
   return labels;
 }
 
+// 1 - Rand index of `d` against the ground truth of `shape`
+double error_against_truth(const Decomposed& d, const Synthetic_shapes::Labeled_shape& shape)
+{
+  return Segmentation_metrics::rand_index_error(d.labels, ground_truth(shape));
+}
+
 // Under the sanitizers (ten times slower) the suite runs on three of the shapes.
 const std::vector<Synthetic_shapes::Labeled_shape>& shapes()
 {
@@ -177,7 +183,7 @@ std::pair<Decomposed, double> decompose_into_table(const Synthetic_shapes::Label
 {
   Decomposed d = decompose(shape.mesh);
   expect_every_face_in_one_part(shape, d);
-  const double error = Segmentation_metrics::rand_index_error(d.labels, ground_truth(shape));
+  const double error = error_against_truth(d, shape);
   const auto& s = d.statistics;
   std::printf("| %s | %zu | %zu | %zu | %.4f | %zu | %zu | %zu | %zu | %zu | %.2f |\n", shape.name.c_str(),
               std::size_t(num_faces(shape.mesh)), shape.expected_parts, d.parts, error, s.local_cylinders,
@@ -506,8 +512,8 @@ TEST(Decomposition, ABodyNoCylinderDescribesIsAPartOfItsOwn)
   const Synthetic_shapes::Labeled_shape shape = entry->make();
   const Decomposed parts = decompose(shape.mesh);
   const Decomposed absorbed = decompose(shape.mesh, CGAL::parameters::joint_parts(false));
-  const double parts_error = Segmentation_metrics::rand_index_error(parts.labels, ground_truth(shape));
-  const double absorbed_error = Segmentation_metrics::rand_index_error(absorbed.labels, ground_truth(shape));
+  const double parts_error = error_against_truth(parts, shape);
+  const double absorbed_error = error_against_truth(absorbed, shape);
   std::printf("limbed body: %zu parts, 1 - Rand index %.4f; without joint parts %zu, %.4f\n", parts.parts,
               parts_error, absorbed.parts, absorbed_error);
   const auto joint_parts = [](const Decomposed& d) {
@@ -534,13 +540,35 @@ TEST(Decomposition, AStepInTheProfileCutsThePart)
       Synthetic_shapes::union_of_parts("stepped_shaft", std::move(parts), {"wide", "narrow"});
   const Decomposed cut = decompose(shape.mesh);
   const Decomposed whole = decompose(shape.mesh, CGAL::parameters::step_splitting(false));
-  const double cut_error = Segmentation_metrics::rand_index_error(cut.labels, ground_truth(shape));
+  const double cut_error = error_against_truth(cut, shape);
   std::printf("stepped shaft: %zu parts, 1 - Rand index %.4f; without step splitting %zu\n", cut.parts, cut_error,
               whole.parts);
   EXPECT_EQ(cut.parts, 2u);
   EXPECT_LT(cut_error, 0.05);
   EXPECT_EQ(whole.parts, 1u);
   for (const auto& part : cut.cylinders) EXPECT_TRUE(part.is_measured);
+}
+
+// A head on a body, two ellipsoids that meet at a neck: no cylinder describes either, so
+// the cover keeps them as one joint part; by default (waist_splitting) the part is cut at
+// its waist. The cut ends about a section spacing past the crease, on the head (1 - Rand
+// index 0.079): the graph cut does not pull it down to the crease.
+TEST(Decomposition, AWaistCutsThePart)
+{
+  std::vector<Mesh> parts = {Synthetic_shapes::ellipsoid({0, 0, 0}, 0.45, 0.4, 0.55),
+                             Synthetic_shapes::ellipsoid({0, 0, 0.8}, 0.3, 0.28, 0.33)};
+  const Synthetic_shapes::Labeled_shape shape =
+      Synthetic_shapes::union_of_parts("head_on_body", std::move(parts), {"body", "head"});
+  const Decomposed cut = decompose(shape.mesh);
+  const Decomposed whole = decompose(shape.mesh, CGAL::parameters::waist_splitting(false));
+  const double cut_error = error_against_truth(cut, shape);
+  const double whole_error = error_against_truth(whole, shape);
+  std::printf("head on body: %zu parts, 1 - Rand index %.4f; without waist splitting %zu, %.4f\n", cut.parts,
+              cut_error, whole.parts, whole_error);
+  EXPECT_EQ(cut.parts, 2u);
+  EXPECT_LT(cut_error, 0.1);
+  EXPECT_EQ(whole.parts, 1u);
+  EXPECT_GT(whole_error, 0.4);
 }
 
 TEST(Decomposition, BadInputRaisesInvalidInput)

@@ -102,6 +102,7 @@ json parameters_json(const Decomposition_options& options)
           {"joint_measurement", options.joint_measurement},
           {"joint_parts", options.joint_parts},
           {"step_splitting", options.step_splitting},
+          {"waist_splitting", options.waist_splitting},
           {"threads", options.threads}};
 }
 

@@ -59,6 +59,8 @@ void add_decomposition_options(CLI::App& command, Decomposition_options& options
                    "no joint is a part of its own: every joint goes to a neighbouring part");
   command.add_flag("!--no-step-splitting", options.step_splitting,
                    "no part is cut where its profile steps (the paper's behaviour)");
+  command.add_flag("!--no-waist-splitting", options.waist_splitting,
+                   "no part is cut at its waists, where it narrows and widens again (the paper's behaviour)");
   command.add_option("--threads", options.threads, "threads of the parallel stages (0: all the machine has)")
       ->capture_default_str();
 }
@@ -90,6 +92,7 @@ std::vector<std::string> as_arguments(const Decomposition_options& options)
   if (!options.joint_measurement) arguments.push_back("--no-joint-measurement");
   if (!options.joint_parts) arguments.push_back("--no-joint-parts");
   if (!options.step_splitting) arguments.push_back("--no-step-splitting");
+  if (!options.waist_splitting) arguments.push_back("--no-waist-splitting");
   return arguments;
 }
 

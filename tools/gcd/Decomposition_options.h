@@ -29,12 +29,13 @@ struct Decomposition_options
   bool joint_measurement = true;
   bool joint_parts = true;
   bool step_splitting = true;
+  bool waist_splitting = true;
   unsigned int threads = 0;  // 0: as many as TBB takes
 };
 
 // adds --samples, --seed, --tau, -C, --alpha, --epsilon, --overlapping,
-// --no-boundary-refinement, --no-joint-pricing, --no-joint-measurement and --threads to
-// `command`
+// --no-boundary-refinement, --no-joint-pricing, --no-joint-measurement, --no-joint-parts,
+// --no-step-splitting, --no-waist-splitting and --threads to `command`
 void add_decomposition_options(CLI::App& command, Decomposition_options& options);
 
 // adds the positional argument NAME, a mesh file, to `command`

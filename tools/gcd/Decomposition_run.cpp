@@ -52,6 +52,7 @@ bool run_stages(Decomposed_mesh& result, const Decomposition_options& options, P
                        .joint_measurement(options.joint_measurement)
                        .joint_parts(options.joint_parts)
                        .step_splitting(options.step_splitting)
+                       .waist_splitting(options.waist_splitting)
                        .callback(callback));
   const auto stage = [&progress](const char* name, const auto& work) {
     progress.set_stage(name);

@@ -174,7 +174,7 @@ public:
   \param np the named parameters of `CGAL::generalized_cylinder_decomposition()` that the
          stages take: `number_of_samples`, `random_seed`, `cylindricity_threshold`,
          `description_length`, `profile_weight`, `tolerance`, `cylindricity_measure`,
-         `joint_pricing`, `joint_measurement`, `joint_parts`, `step_splitting`, `callback`,
+         `joint_pricing`, `joint_measurement`, `joint_parts`, `step_splitting`, `waist_splitting`, `callback`,
          `vertex_point_map` and
          `geom_traits`; the others are ignored
 
@@ -261,12 +261,12 @@ public:
   std::vector<Part> parts(const Set_cover& cover, std::vector<std::size_t>& face_part);
 
   /*!
-  cuts each part of a cover without overlaps where its profile steps (with the named
-  parameter `step_splitting`, each piece described by its own profiles), then moves the
-  boundaries between the parts by a graph cut over the faces near them (beyond the paper,
-  which does no boundary optimization): each face may go to a nearby part that describes
-  it as well (it lies as near to the part's profiles), and the cut moves to concave
-  creases. Updates `face_part` and `parts`; a part left with no face is removed, and the
+  cuts each part of a cover without overlaps where its profile steps and at its waists
+  (with the named parameters `step_splitting` and `waist_splitting`, each piece described
+  by its own profiles), then moves the boundaries between the parts by a graph cut over
+  the faces near them (beyond the paper, which does no boundary optimization): each face
+  may go to a nearby part that describes it as well (it lies as near to the part's
+  profiles), and the cut moves to concave creases. Updates `face_part` and `parts`; a part left with no face is removed, and the
   parts are numbered again in the order of their first face.
 
   \pre `parts` and `face_part` are what `parts()` returned and set, for a cover whose
@@ -386,6 +386,8 @@ private:
     p.candidates.joint_parts =
         choose_parameter(get_parameter(np, internal_np::gcd_joint_parts), p.candidates.joint_parts);
     p.steps.split = choose_parameter(get_parameter(np, internal_np::gcd_step_splitting), p.steps.split);
+    p.steps.split_at_waists =
+        choose_parameter(get_parameter(np, internal_np::gcd_waist_splitting), p.steps.split_at_waists);
     if (p.number_of_samples == 0 || !(p.local.cylindricity_threshold > 0.))
       throw Invalid_input("generalized_cylinder_decomposition: a parameter is out of its range: number_of_samples "
                           "must be at least 1 and cylindricity_threshold positive");
@@ -562,43 +564,66 @@ private:
     gc.profile_variation = e.profile_variation;
   }
 
-  // Cuts each part at the steps of its profiles (see profile_steps.h), before the
-  // boundaries are refined: the faces go to the piece of their nearest profile, and each
-  // piece is described and priced by its own profiles, measured. The first piece keeps
-  // the part's id, the others are added after the parts; `profiles` follows.
-  void split_at_steps(std::vector<Part>& parts, std::vector<internal::Part_profiles>& profiles,
-                      std::vector<std::size_t>& face_part) const
+  // Where `part` is cut: at its steps and its waists, as far as they are asked for; a
+  // waist within `plateau` profiles of a step is the step's.
+  std::vector<internal::Profile_cut> cuts_of(const internal::Part_profiles& part) const
+  {
+    const internal::Profile_step_parameters& p = parameters_.steps;
+    const std::vector<std::size_t> steps = p.split ? internal::profile_steps(part, p) : std::vector<std::size_t>();
+    const std::vector<std::size_t> waists =
+        p.split_at_waists ? internal::profile_waists(part, p) : std::vector<std::size_t>();
+    return internal::steps_and_waists(steps, waists, p.plateau);
+  }
+
+  // Cuts each part at the steps and waists of its profiles (see profile_steps.h), before
+  // the boundaries are refined: the faces go to the piece of their nearest profile, and
+  // each piece is described and priced by its own profiles, measured. The first piece
+  // keeps the part's id, the others are added after the parts; `profiles` follows.
+  void split_at_steps_and_waists(std::vector<Part>& parts, std::vector<internal::Part_profiles>& profiles,
+                                 std::vector<std::size_t>& face_part) const
   {
     const std::size_t count = parts.size();
     for (std::size_t part = 0; part < count; ++part) {
-      const std::vector<std::size_t> steps = internal::profile_steps(profiles[part], parameters_.steps);
-      if (steps.empty()) continue;
+      const std::vector<internal::Profile_cut> cuts = cuts_of(profiles[part]);
+      if (cuts.empty()) continue;
       const internal::Part_profiles whole = profiles[part];
       const Part original = parts[part];
       const auto& description = candidates_.descriptions[candidates_.candidates[part_candidates_[part]].description];
       const auto& sections = description.evaluation.sections;
       std::vector<std::size_t> piece_of_profile(whole.axis_points.size());
-      for (std::size_t s = 0, from = 0; s <= steps.size(); ++s) {
-        const std::size_t to = s < steps.size() ? steps[s] + 1 : whole.axis_points.size();
-        const std::size_t id = s == 0 ? part : parts.size();
-        if (s > 0) {
+      std::vector<bool> dropped(whole.axis_points.size(), false);
+      for (std::size_t c = 0, from = 0; c <= cuts.size(); ++c) {
+        const std::size_t to = c == cuts.size() ? whole.axis_points.size() : cuts[c].profile + !cuts[c].at_waist;
+        const std::size_t id = c == 0 ? part : parts.size();
+        if (c > 0) {
           parts.push_back(original);
           profiles.emplace_back();
         }
         profiles[id] = internal::profile_range(whole, from, to);
-        const auto e = internal::measure_cross_sections(
-            measure_, boost::make_iterator_range(sections.begin() + std::ptrdiff_t(from),
-                                                 sections.begin() + std::ptrdiff_t(to)),
-            normalization_length_);
-        parts[id].cylindricity = e.is_valid ? e.cylindricity : parameters_.candidates.unmeasured_cost;
-        parts[id].joint_cost = 0.;
-        describe(parts[id], e);
+        describe_piece(parts[id], sections, from, to);
         std::fill(piece_of_profile.begin() + std::ptrdiff_t(from), piece_of_profile.begin() + std::ptrdiff_t(to), id);
-        from = to;
+        if (c < cuts.size()) {
+          dropped[cuts[c].profile] = cuts[c].at_waist;
+          from = cuts[c].profile + 1;
+        }
       }
       for (std::size_t f = 0; f < face_part.size(); ++f)
-        if (face_part[f] == part) face_part[f] = piece_of_profile[internal::nearest_profile(whole, centroid_[f])];
+        if (face_part[f] == part)
+          face_part[f] = piece_of_profile[internal::nearest_profile(whole, centroid_[f], &dropped)];
     }
+  }
+
+  // `piece`, described and priced by the sections [from, to) of its part, measured.
+  template <class Sections>
+  void describe_piece(Part& piece, const Sections& sections, std::size_t from, std::size_t to) const
+  {
+    const auto e = internal::measure_cross_sections(
+        measure_,
+        boost::make_iterator_range(sections.begin() + std::ptrdiff_t(from), sections.begin() + std::ptrdiff_t(to)),
+        normalization_length_);
+    piece.cylindricity = e.is_valid ? e.cylindricity : parameters_.candidates.unmeasured_cost;
+    piece.joint_cost = 0.;
+    describe(piece, e);
   }
 
   const TriangleMesh& tm_;
@@ -732,7 +757,7 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
     std::vector<internal::Part_profiles> profiles;
     for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
-    if (parameters_.steps.split) split_at_steps(pieces, profiles, refined);
+    if (parameters_.steps.split || parameters_.steps.split_at_waists) split_at_steps_and_waists(pieces, profiles, refined);
     internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
         tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
         .refine(refined, profiles);

@@ -19,7 +19,8 @@ struct Decomposition_parameters
   std::size_t samples;
   unsigned int seed;
   double tau, C, alpha, epsilon;
-  bool overlapping, boundary_refinement, joint_pricing, joint_measurement, joint_parts, step_splitting;
+  bool overlapping, boundary_refinement, joint_pricing, joint_measurement, joint_parts, step_splitting,
+      waist_splitting;
 };
 
 py::dict statistics_dict(const GCD::Decomposition_statistics& s)
@@ -65,6 +66,7 @@ GCD::Decomposition_statistics run(Decomposition_result& result, const Decomposit
                       .joint_measurement(p.joint_measurement)
                       .joint_parts(p.joint_parts)
                       .step_splitting(p.step_splitting)
+                      .waist_splitting(p.waist_splitting)
                       .number_of_samples(p.samples)
                       .random_seed(p.seed)
                       .generalized_cylinders(std::back_inserter(result.parts))
@@ -80,8 +82,8 @@ GCD::Decomposition_statistics run(Decomposition_result& result, const Decomposit
 Decomposition_result decompose(const py::array& vertices, const py::array& faces, std::size_t samples,
                                unsigned int seed, double tau, double C, double alpha, double epsilon,
                                bool overlapping, bool boundary_refinement, bool joint_pricing,
-                               bool joint_measurement, bool joint_parts, bool step_splitting, const py::object& threads,
-                               const py::object& progress)
+                               bool joint_measurement, bool joint_parts, bool step_splitting, bool waist_splitting,
+                               const py::object& threads, const py::object& progress)
 {
   Run_control control(progress, threads);
   Decomposition_result result;
@@ -90,7 +92,7 @@ Decomposition_result decompose(const py::array& vertices, const py::array& faces
   const GCD::Decomposition_statistics statistics =
       run(result,
           {samples, seed, tau, C, alpha, epsilon, overlapping, boundary_refinement, joint_pricing, joint_measurement,
-           joint_parts, step_splitting},
+           joint_parts, step_splitting, waist_splitting},
           control);
   control.raise_if_stopped();
   if (statistics.cancelled) throw Cancelled();
@@ -192,7 +194,8 @@ void add_decomposition_binding(py::module_& module)
   module.def("_decompose", &decompose, py::arg("vertices"), py::arg("faces"), py::arg("samples"), py::arg("seed"),
              py::arg("tau"), py::arg("C"), py::arg("alpha"), py::arg("epsilon"), py::arg("overlapping"),
              py::arg("boundary_refinement"), py::arg("joint_pricing"), py::arg("joint_measurement"),
-             py::arg("joint_parts"), py::arg("step_splitting"), py::arg("threads"), py::arg("progress"));
+             py::arg("joint_parts"), py::arg("step_splitting"),
+             py::arg("waist_splitting"), py::arg("threads"), py::arg("progress"));
 }
 
 }  // namespace gcd_python

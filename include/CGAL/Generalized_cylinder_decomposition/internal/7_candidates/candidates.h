@@ -33,8 +33,9 @@
 // - A joint is also a candidate alone (paper section 7: a region no cylinder describes,
 //   a sphere, is a part): described by sections along its own longest principal axis,
 //   and priced as the simplest cylinder with their profile plus the area they leave
-//   undescribed (see add_joint_parts). A joint that borders no block (a shape with no
-//   cylinder at all) is a part by itself, at `unmeasured_cost`; and where the candidates
+//   undescribed (see add_joint_parts); a joint that borders no block (a shape with no
+//   cylinder at all) too. Such a joint is also a part by itself at `unmeasured_cost`, for
+//   when its sections cannot be measured (or joint parts are off); and where the candidates
 //   admit no cover at all, the decomposition makes every joint such a part and solves
 //   again (Decomposition::solve).
 
@@ -73,10 +74,9 @@ struct Candidate_parameters
   /// of a joint is described by it, and from which it is not described at all
   double described_distance = 1.;
   double undescribed_distance = 3.;
-  /// whether each joint that borders blocks is also a candidate alone, described by its
-  /// own sections along its longest principal axis and priced as the simplest cylinder
-  /// plus its undescribed area (the named parameter `joint_parts`); without, a joint
-  /// always goes to a neighbour
+  /// whether each joint is also a candidate alone, described by its own sections along its
+  /// longest principal axis and priced as the simplest cylinder plus its undescribed area
+  /// (the named parameter `joint_parts`); without, a joint always goes to a neighbour
   bool joint_parts = true;
   /// whether a chain is measured on sections cut across its joints too, along the
   /// Hermite curve between its pieces' ends (the paper's joint GC); without, only the
@@ -327,7 +327,7 @@ private:
     std::vector<Evaluation> evaluations(bb_.joints.size());
     std::vector<double> costs(bb_.joints.size(), 0.), undescribed(bb_.joints.size(), 0.);
     parallel_loop<ConcurrencyTag>(bb_.joints.size(), [&](std::size_t j) {
-      if (bb_.joint_blocks[j].empty() || joint_samples_[j].axis.size() < 2) return;
+      if (joint_samples_[j].axis.size() < 2) return;
       const Sections sections = joint_sections(std::uint32_t(j));
       if (sections.size() < 2) return;
       evaluations[j] = measure_sections(measure_, sections, normalization_length_);

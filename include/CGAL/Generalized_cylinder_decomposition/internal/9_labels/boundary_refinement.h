@@ -83,12 +83,15 @@ struct Part_profiles
   double spacing = 0.;             // 0 for a part the measure could not describe
 };
 
-// The profile of `part` whose axis point is nearest to `point`; 0 for a part of none.
-inline std::size_t nearest_profile(const Part_profiles& part, const Vec3& point)
+// The profile of `part` whose axis point is nearest to `point`, among those `skipped`
+// (if given) does not mark; 0 for a part of none.
+inline std::size_t nearest_profile(const Part_profiles& part, const Vec3& point,
+                                   const std::vector<bool>* skipped = nullptr)
 {
   std::size_t nearest = 0;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < part.axis_points.size(); ++k) {
+    if (skipped && (*skipped)[k]) continue;
     const Vec3 d = sub(point, part.axis_points[k]);
     if (dot(d, d) < best) {
       best = dot(d, d);

@@ -15,6 +15,15 @@
 // or a taper changes alike all along), and the profiles stay on either side of it at
 // their sizes next to it for a few profiles more (a profile cut at a tilt, as merged
 // cylinders keep some, is longer for a profile or two, and is no step).
+//
+// Likewise a part is cut at its waists, where it narrows and widens again (the minima rule
+// of Hoffman and Richards, 1984): a neck between a head and shoulders, the bridge between
+// two lenses, the waist of an ant. The measure prices a smooth waist as a varying profile,
+// and a region no cylinder describes (a joint part) is priced whole, so the cover keeps
+// both; a person cuts at the narrowest profile. A waist is a profile narrower by a share
+// than each side's size, the largest radius that two consecutive profiles of the side
+// reach: one long profile at a part's end, where a section runs into its neighbour, sets
+// no size.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/boundary_refinement.h>
@@ -39,6 +48,11 @@ struct Profile_step_parameters
   double isolation = 0.3;
   /// the profiles on either side of a step that stay at their side's size
   std::size_t plateau = 2;
+  /// whether parts are cut at their waists (the named parameter `waist_splitting`)
+  bool split_at_waists = true;
+  /// a waist is a profile whose radius is at least this share below the size of each side
+  /// of it (the largest radius `plateau` consecutive profiles of the side all reach)
+  double waist_depth = 0.12;
 };
 
 // The radius of the circle as long as profile `k` of `part` (closed).
@@ -83,6 +97,85 @@ inline std::vector<std::size_t> profile_steps(const Part_profiles& part, const P
       steps.push_back(k);
   }
   return steps;
+}
+
+// The largest radius that `width` consecutive profiles of [from, to) all reach: the size
+// of a side of a waist, which one long profile (a section that runs into a neighbouring
+// part at a part's end) does not set.
+inline double sustained_radius(const std::vector<double>& radius, std::size_t from, std::size_t to, std::size_t width)
+{
+  double largest = 0.;
+  for (std::size_t k = from; k + width <= to; ++k)
+    largest = std::max(largest, *std::min_element(radius.begin() + std::ptrdiff_t(k),
+                                                  radius.begin() + std::ptrdiff_t(k + width)));
+  return largest;
+}
+
+// How far the radius of profile `k`, a local minimum, is below the sustained radius of
+// each side of it within [from, to), as a share of the smaller of the two; 0 elsewhere.
+inline double waist_depth(const std::vector<double>& radius, std::size_t from, std::size_t k, std::size_t to,
+                          std::size_t width)
+{
+  if (radius[k] > radius[k - 1] || radius[k] > radius[k + 1]) return 0.;
+  const double smaller = std::min(sustained_radius(radius, from, k, width), sustained_radius(radius, k + 1, to, width));
+  return smaller > 0. ? 1. - radius[k] / smaller : 0.;
+}
+
+// The waists of the profiles [from, to), in order: the deepest, then those of either side
+// of it, each side on its own, so that a dip beside a deeper waist is measured against its
+// own side. A waist leaves `plateau` profiles at least on either side.
+inline void add_waists(const std::vector<double>& radius, std::size_t from, std::size_t to,
+                       const Profile_step_parameters& parameters, std::vector<std::size_t>& waists)
+{
+  const std::size_t margin = std::max<std::size_t>(parameters.plateau, 1);
+  if (to - from < 2 * margin + 1) return;
+  std::size_t deepest = 0;
+  double depth = 0.;
+  for (std::size_t k = from + margin; k + margin < to; ++k) {
+    const double d = waist_depth(radius, from, k, to, margin);
+    if (d > depth) {
+      depth = d;
+      deepest = k;
+    }
+  }
+  if (!(depth >= parameters.waist_depth)) return;
+  add_waists(radius, from, deepest + 1, parameters, waists);
+  waists.push_back(deepest);
+  add_waists(radius, deepest + 1, to, parameters, waists);
+}
+
+// The profiles of `part` at which it narrows to a waist, in order.
+inline std::vector<std::size_t> profile_waists(const Part_profiles& part, const Profile_step_parameters& parameters)
+{
+  const std::size_t n = part.axis_points.size();
+  std::vector<double> radius(n);
+  for (std::size_t k = 0; k < n; ++k) radius[k] = profile_radius(part, k);
+  std::vector<std::size_t> waists;
+  add_waists(radius, 0, n, parameters, waists);
+  return waists;
+}
+
+// Where a part is cut: after the profile of a step; at the profile of a waist, which
+// neither piece keeps, so that the faces around it go to the nearer of the profiles on
+// either side (the narrowest profile may lie a little past the crease the cut belongs on).
+struct Profile_cut
+{
+  std::size_t profile;
+  bool at_waist;
+};
+
+// The cuts at `steps` and at those of `waists` farther than `margin` profiles from every
+// step, in order.
+inline std::vector<Profile_cut> steps_and_waists(const std::vector<std::size_t>& steps,
+                                                 const std::vector<std::size_t>& waists, std::size_t margin)
+{
+  std::vector<Profile_cut> cuts;
+  for (std::size_t k : steps) cuts.push_back({k, false});
+  for (std::size_t w : waists)
+    if (std::none_of(steps.begin(), steps.end(), [&](std::size_t k) { return (k > w ? k - w : w - k) <= margin; }))
+      cuts.push_back({w, true});
+  std::sort(cuts.begin(), cuts.end(), [](const Profile_cut& a, const Profile_cut& b) { return a.profile < b.profile; });
+  return cuts;
 }
 
 // The profiles `from` to `to` (excluded) of `part`.
