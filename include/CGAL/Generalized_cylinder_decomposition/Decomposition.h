@@ -174,9 +174,9 @@ public:
   \param np the named parameters of `CGAL::generalized_cylinder_decomposition()` that the
          stages take: `number_of_samples`, `random_seed`, `cylindricity_threshold`,
          `description_length`, `profile_weight`, `tolerance`, `cylindricity_measure`,
-         `joint_pricing`, `joint_measurement`, `joint_parts`, `step_splitting`, `waist_splitting`, `callback`,
-         `vertex_point_map` and
-         `geom_traits`; the others are ignored
+         `joint_pricing`, `joint_measurement`, `joint_parts`, `step_splitting`,
+         `waist_splitting`, `callback`, `vertex_point_map` and `geom_traits`; the others
+         are ignored
 
   \throws Invalid_input for a mesh without faces or extent, a face that is not a
           triangle, a coordinate that is not finite, or a parameter out of its range
@@ -266,8 +266,9 @@ public:
   by its own profiles), then moves the boundaries between the parts by a graph cut over
   the faces near them (beyond the paper, which does no boundary optimization): each face
   may go to a nearby part that describes it as well (it lies as near to the part's
-  profiles), and the cut moves to concave creases. Updates `face_part` and `parts`; a part left with no face is removed, and the
-  parts are numbered again in the order of their first face.
+  profiles), and the cut moves to concave creases. Updates `face_part` and `parts`; a part
+  left with no face is removed, and the parts are numbered again in the order of their
+  first face.
 
   \pre `parts` and `face_part` are what `parts()` returned and set, for a cover whose
   parts do not overlap
@@ -757,7 +758,8 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
     std::vector<internal::Part_profiles> profiles;
     for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
-    if (parameters_.steps.split || parameters_.steps.split_at_waists) split_at_steps_and_waists(pieces, profiles, refined);
+    if (parameters_.steps.split || parameters_.steps.split_at_waists)
+      split_at_steps_and_waists(pieces, profiles, refined);
     internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
         tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
         .refine(refined, profiles);
