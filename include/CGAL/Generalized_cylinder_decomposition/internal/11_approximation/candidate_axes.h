@@ -15,15 +15,15 @@
 // keeps, of these, the one that describes the part best.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/principal_axis.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/profile_variation.h>
-
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -37,27 +37,18 @@ template <class TriangleMesh, class VertexPointMap, class FaceRange>
 std::vector<std::vector<Vec3>> principal_axes(const TriangleMesh& tm, const VertexPointMap& vpm,
                                               const FaceRange& part_faces)
 {
-  double area = 0.;
-  Eigen::Vector3d first = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  std::vector<Vec3> centroids;
+  std::vector<double> areas;
   for (auto f : part_faces) {
     const std::array<Vec3, 3> t = face_points(f, tm, vpm);
-    const double a = triangle_area(t);
-    const Vec3 c = triangle_centroid(t);
-    const Eigen::Vector3d e(c[0], c[1], c[2]);
-    area += a;
-    first += a * e;
-    second += a * e * e.transpose();
+    centroids.push_back(triangle_centroid(t));
+    areas.push_back(triangle_area(t));
   }
-  if (!(area > 0.)) return {};
-  const Eigen::Vector3d mean = first / area;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(second / area - mean * mean.transpose());
-  if (solver.info() != Eigen::Success) return {};
+  const std::optional<Principal_directions> frame = principal_directions(centroids, areas);
+  if (!frame) return {};
   std::vector<std::vector<Vec3>> axes;
-  const Vec3 centre{mean[0], mean[1], mean[2]};
-  for (int k = 2; k >= 0; --k) {  // the longest direction first
-    const Eigen::Vector3d e = solver.eigenvectors().col(k);
-    const Vec3 direction{e[0], e[1], e[2]};
+  const Vec3& centre = frame->centre;
+  for (const Vec3& direction : frame->directions) {  // the longest first
     double low = std::numeric_limits<double>::max(), high = std::numeric_limits<double>::lowest();
     for (auto f : part_faces)
       for (const Vec3& p : face_points(f, tm, vpm)) {

@@ -314,14 +314,13 @@ private:
     return e.is_valid ? e.cylindricity : parameters_.unmeasured_cost;
   }
 
-  // Each joint that borders blocks as a part of its own (paper section 7: the regions no
-  // cylinder describes, as spheres, are parts of the decomposition): described by its own
-  // sections, and priced as the simplest cylinder with their profile, plus (as its joint
-  // cost) its area that they do not describe, as any candidate pays for a joint. The
-  // measure does not price its shape, which no cylinder describes: a body that limbs
-  // leave, or a head on it, would otherwise go to one of its limbs, at the cost of its
-  // area. A joint of a tenth of the area, undescribed by its neighbours, costs them about
-  // as much as it costs alone.
+  // Each joint as a part of its own (paper section 7: the regions no cylinder describes,
+  // as spheres, are parts of the decomposition): described by its own sections, and
+  // priced as the simplest cylinder with their profile, plus (as its joint cost) its area
+  // that they do not describe, as any candidate pays for a joint. The measure does not
+  // price its shape, which no cylinder describes: a body that limbs leave, or a head on
+  // it, would otherwise go to one of its limbs, at the cost of its area. A joint of a tenth
+  // of the area, undescribed by its neighbours, costs them about as much as it costs alone.
   void add_joint_parts()
   {
     std::vector<Evaluation> evaluations(bb_.joints.size());
