@@ -108,7 +108,9 @@ in the input's coordinates.
     \cgalParamDefault{1}
   \cgalParamNEnd
   \cgalParamNBegin{tolerance}
-    \cgalParamDescription{`epsilon`, the distance under which no control point or profile is inserted, of the default measure}
+    \cgalParamDescription{`epsilon`, the distance under which no control point or profile is inserted, of the default
+                          measure; the merged cylinders, joints and parts are cut into sections four `epsilon`
+                          apart}
     \cgalParamType{`double`}
     \cgalParamDefault{0.005}
   \cgalParamNEnd
@@ -139,7 +141,10 @@ in the input's coordinates.
   \cgalParamNBegin{boundary_refinement}
     \cgalParamDescription{whether the boundaries between the parts are moved by a graph cut
                           to where the parts describe the faces as well and the surface
-                          folds inwards (beyond the paper); not done for an overlapping cover}
+                          folds inwards (beyond the paper); not done for an overlapping cover.
+                          Without it, the parts are still cut at their steps and waists
+                          (`step_splitting`, `waist_splitting`): the paper's labels need all
+                          three off}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
@@ -178,7 +183,7 @@ in the input's coordinates.
                           (its radius changes by a tenth or more between two dense profiles,
                           and little on either side), before its boundaries are refined
                           (beyond the paper, whose measure prices a step by less than a second
-                          axis); done with `boundary_refinement` only}
+                          axis); not done for an overlapping cover}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
@@ -189,7 +194,7 @@ in the input's coordinates.
                           a neck, the bridge of a pair of glasses), before its boundaries are
                           refined (beyond the paper, whose measure prices a smooth waist as a
                           varying profile and keeps a region no cylinder describes whole);
-                          done with `boundary_refinement` only}
+                          not done for an overlapping cover}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
@@ -268,9 +273,7 @@ std::size_t generalized_cylinder_decomposition(const TriangleMesh& tm, FacePartM
   if (decomposition.cancelled()) return stopped();
   std::vector<std::size_t> face_part;
   auto parts = decomposition.parts(cover, face_part);
-  if (!overlapping && choose_parameter(get_parameter(np, internal_np::gcd_boundary_refinement), true) &&
-      !decomposition.refine_boundaries(parts, face_part))
-    return stopped();
+  if (!overlapping && !decomposition.refine_boundaries(parts, face_part)) return stopped();
   const auto& face_list = decomposition.face_list();
   for (std::size_t i = 0; i < face_list.size(); ++i) put(face_part_map, face_list[i], face_part[i]);
   auto output = choose_parameter(get_parameter(np, internal_np::gcd_generalized_cylinders), Emptyset_iterator());

@@ -540,12 +540,14 @@ TEST(Decomposition, AStepInTheProfileCutsThePart)
       Synthetic_shapes::union_of_parts("stepped_shaft", std::move(parts), {"wide", "narrow"});
   const Decomposed cut = decompose(shape.mesh);
   const Decomposed whole = decompose(shape.mesh, CGAL::parameters::step_splitting(false));
+  const Decomposed unrefined = decompose(shape.mesh, CGAL::parameters::boundary_refinement(false));
   const double cut_error = error_against_truth(cut, shape);
-  std::printf("stepped shaft: %zu parts, 1 - Rand index %.4f; without step splitting %zu\n", cut.parts, cut_error,
-              whole.parts);
+  std::printf("stepped shaft: %zu parts, 1 - Rand index %.4f; without step splitting %zu; without the graph cut %zu\n",
+              cut.parts, cut_error, whole.parts, unrefined.parts);
   EXPECT_EQ(cut.parts, 2u);
   EXPECT_LT(cut_error, 0.05);
   EXPECT_EQ(whole.parts, 1u);
+  EXPECT_EQ(unrefined.parts, 2u);  // the cut at the step does not need the graph cut
   for (const auto& part : cut.cylinders) EXPECT_TRUE(part.is_measured);
 }
 
@@ -569,6 +571,24 @@ TEST(Decomposition, AWaistCutsThePart)
   EXPECT_LT(cut_error, 0.1);
   EXPECT_EQ(whole.parts, 1u);
   EXPECT_GT(whole_error, 0.4);
+}
+
+// A ball with one rod: no cylinder describes the ball, which borders the rod's cylinder
+// alone. Absorbed as the rod's cap, it made one part; a joint larger than the blocks it
+// borders is no cap, and the ball is a part of its own.
+TEST(Decomposition, ABodyLargerThanItsOneLimbIsNoCap)
+{
+  using Synthetic_shapes::circle;
+  using Synthetic_shapes::straight_axis;
+  std::vector<Mesh> parts = {Synthetic_shapes::ellipsoid({0, 0, 0}, 0.5, 0.45, 0.55),
+                             Synthetic_shapes::sweep(circle(0.06), straight_axis({0, 0, 0.45}, {0, 0, 1.}))};
+  const Synthetic_shapes::Labeled_shape shape =
+      Synthetic_shapes::union_of_parts("ball_with_rod", std::move(parts), {"ball", "rod"});
+  const Decomposed d = decompose(shape.mesh);
+  const double error = error_against_truth(d, shape);
+  std::printf("ball with rod: %zu parts, 1 - Rand index %.4f\n", d.parts, error);
+  EXPECT_EQ(d.parts, 2u);
+  EXPECT_LT(error, 0.06);
 }
 
 TEST(Decomposition, BadInputRaisesInvalidInput)

@@ -45,13 +45,15 @@ void add_decomposition_options(CLI::App& command, Decomposition_options& options
       ->capture_default_str()
       ->check(non_negative);
   command.add_option("--epsilon", options.tolerance,
-                     "epsilon, the distance (share of the diagonal) under which no control point is inserted")
+                     "epsilon, the distance (share of the diagonal) under which no control point is inserted; "
+                     "the sections are cut four epsilon apart")
       ->capture_default_str()
       ->check(positive);
   command.add_flag("--overlapping", options.overlapping_cover,
                    "the overlapping cover (paper section 5.1), solved greedily");
   command.add_flag("!--no-boundary-refinement", options.boundary_refinement,
-                   "keep the parts' boundaries as the cover gives them (the paper's behaviour)");
+                   "keep the parts' boundaries as the cover and the cuts at steps and waists leave them (the "
+                   "paper's behaviour, with --no-step-splitting and --no-waist-splitting)");
   command.add_flag("!--no-joint-pricing", options.joint_pricing, "candidates take the joints they border for free");
   command.add_flag("!--no-joint-measurement", options.joint_measurement,
                    "a chain through a joint is measured on its pieces' sections alone, none cut across the joint");

@@ -53,6 +53,7 @@ bool run_stages(Decomposed_mesh& result, const Decomposition_options& options, P
                        .joint_parts(options.joint_parts)
                        .step_splitting(options.step_splitting)
                        .waist_splitting(options.waist_splitting)
+                       .boundary_refinement(options.boundary_refinement)
                        .callback(callback));
   const auto stage = [&progress](const char* name, const auto& work) {
     progress.set_stage(name);
@@ -71,9 +72,7 @@ bool run_stages(Decomposed_mesh& result, const Decomposition_options& options, P
   std::vector<std::size_t> face_part;
   result.parts = decomposition.parts(cover, face_part);
   progress.set_stage("boundaries");
-  if (!options.overlapping_cover && options.boundary_refinement &&
-      !decomposition.refine_boundaries(result.parts, face_part))
-    return false;
+  if (!options.overlapping_cover && !decomposition.refine_boundaries(result.parts, face_part)) return false;
   result.face_part.assign(num_faces(result.mesh), 0);
   const auto& face_list = decomposition.face_list();
   for (std::size_t i = 0; i < face_list.size(); ++i) result.face_part[face_list[i].idx()] = face_part[i];

@@ -58,11 +58,14 @@ struct Pipeline_parameters
 {
   std::size_t number_of_samples = 500;
   unsigned int random_seed = 1;
-  /// the distance between the dense sections of merged cylinders, in normalized units. A
-  /// fixed value, coarser than the measure's own profile spacing: merging measures every
-  /// pair it tries, and a merged cylinder is as dense as its sections are. Half of it
-  /// doubled the time and lost 0.002 of 1 - Rand index on the PSB models (benchmark/README.md).
-  double section_spacing = 0.02;
+  /// the distance between the dense sections of merged cylinders, of joints and of parts,
+  /// in units of the measure's tolerance epsilon (see tolerance_of), so that a looser
+  /// measure cuts fewer sections; it is also the unit of the distances that price a joint
+  /// and refine a boundary. On the PSB models at epsilon 0.005 (benchmark/README.md), 2,
+  /// 4, 5, 6 and 8 tolerances gave 1 - Rand index 0.1739, 0.1608, 0.1611, 0.1594 and
+  /// 0.1680; 6 gains at a second seed too (0.1661 -> 0.1643), but cuts two legs of the
+  /// synthetic table at their ends, whose sections run oblique, so 4 stays.
+  double section_spacing_in_tolerances = 4.;
   /// two merged cylinders cover the same faces when each overlaps the other on this
   /// share of its area (see take_cheaper_of_same_cover)
   double same_cover = 0.9;
@@ -72,6 +75,19 @@ struct Pipeline_parameters
   Boundary_refinement_parameters boundaries;
   Profile_step_parameters steps;
 };
+
+// The tolerance epsilon of `measure`, in normalized units, if it has one (the package's
+// measure does); else the package's default.
+template <class Measure>
+auto tolerance_of(const Measure& measure, int) -> decltype(double(measure.tolerance()))
+{
+  return measure.tolerance();
+}
+template <class Measure>
+double tolerance_of(const Measure&, long)
+{
+  return 0.005;
+}
 
 // The measure of the decomposition: the one given as a named parameter; else, for the
 // package's measure, the one of the named parameters `description_length`,
@@ -197,7 +213,7 @@ public:
     if (!(normalization_length_ > 0.))
       throw Invalid_input("generalized_cylinder_decomposition: the mesh has no extent (all its vertices are at "
                           "one point); nothing to decompose");
-    spacing_ = parameters_.section_spacing * normalization_length_;
+    spacing_ = parameters_.section_spacing_in_tolerances * internal::tolerance_of(measure_, 0) * normalization_length_;
     index_faces();
   }
   /// @}
@@ -263,8 +279,9 @@ public:
   /*!
   cuts each part of a cover without overlaps where its profile steps and at its waists
   (with the named parameters `step_splitting` and `waist_splitting`, each piece described
-  by its own profiles), then moves the boundaries between the parts by a graph cut over
-  the faces near them (beyond the paper, which does no boundary optimization): each face
+  by its own profiles), then, with the named parameter `boundary_refinement`, moves the
+  boundaries between the parts by a graph cut over the faces near them (beyond the paper,
+  which does no boundary optimization): each face
   may go to a nearby part that describes it as well (it lies as near to the part's
   profiles), and the cut moves to concave creases. Updates `face_part` and `parts`; a part
   left with no face is removed, and the parts are numbered again in the order of their
@@ -310,7 +327,9 @@ public:
 
   /// the length the measure's parameters are in units of: the bounding-box diagonal
   double normalization_length() const { return normalization_length_; }
-  /// the distance between the dense sections of merged cylinders, in the input's units
+  /// the distance between the dense sections of merged cylinders, in the input's units:
+  /// four times the measure's tolerance (its `tolerance()`, else 0.005) times
+  /// `normalization_length()`
   double section_spacing() const { return spacing_; }
   /// the profile slicer of the mesh
   const Slicer& slicer() const { return slicer_; }
@@ -386,6 +405,8 @@ private:
         choose_parameter(get_parameter(np, internal_np::gcd_joint_measurement), p.candidates.measure_joints);
     p.candidates.joint_parts =
         choose_parameter(get_parameter(np, internal_np::gcd_joint_parts), p.candidates.joint_parts);
+    p.boundaries.graph_cut =
+        choose_parameter(get_parameter(np, internal_np::gcd_boundary_refinement), p.boundaries.graph_cut);
     p.steps.split = choose_parameter(get_parameter(np, internal_np::gcd_step_splitting), p.steps.split);
     p.steps.split_at_waists =
         choose_parameter(get_parameter(np, internal_np::gcd_waist_splitting), p.steps.split_at_waists);
@@ -753,16 +774,18 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
     refine_boundaries(std::vector<Part>& parts, std::vector<std::size_t>& face_part)
 {
   CGAL_precondition(parts.size() == part_candidates_.size());
+  const bool splits = parameters_.steps.split || parameters_.steps.split_at_waists;
+  if (!splits && !parameters_.boundaries.graph_cut) return true;
   std::vector<std::size_t> refined = face_part;
   std::vector<Part> pieces = parts;
   const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
     std::vector<internal::Part_profiles> profiles;
     for (std::size_t c : part_candidates_) profiles.push_back(part_profiles(candidates_.candidates[c]));
-    if (parameters_.steps.split || parameters_.steps.split_at_waists)
-      split_at_steps_and_waists(pieces, profiles, refined);
-    internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
-        tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
-        .refine(refined, profiles);
+    if (splits) split_at_steps_and_waists(pieces, profiles, refined);
+    if (parameters_.boundaries.graph_cut)
+      internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
+          tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
+          .refine(refined, profiles);
     statistics_.boundary_seconds = clock_.lap();
   });
   if (!done) return false;

@@ -15,9 +15,11 @@
 //   blocks. Blocks smaller than `minimum_block_area` of the shape, and blocks on which no
 //   cylinder has two sections (no cylinder describes them), are not kept.
 // - The faces no block holds, taken as connected regions, are the joints. A joint that
-//   borders one cylinder only (the cap at the end of a limb) joins the block of that
-//   cylinder it shares the longest boundary with; a joint that borders none (a sphere)
-//   is left to become a part of its own.
+//   borders one cylinder only and is no larger than the blocks it borders (the cap at the
+//   end of a limb) joins the block of that cylinder it shares the longest boundary with.
+//   A larger one (a vase's body beside its spout's cylinder) is no cap: absorbed, it
+//   would be a part no cylinder describes, at no cost; it stays a joint, which a
+//   candidate pays for or which is a part of its own, as is a joint that borders none.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
@@ -151,9 +153,10 @@ inline void absorb_cap(Region& joint, const std::map<std::uint32_t, std::size_t>
 }
 
 // The joints: connected regions of the faces in no block; a joint that borders a single
-// cylinder is a cap, and joins its block.
+// cylinder and is at most `largest_cap` times the area of the blocks it borders is a
+// cap, and joins its block.
 inline void add_joints(const std::vector<std::vector<std::size_t>>& neighbours, const std::vector<double>& area,
-                       Building_blocks& result)
+                       double largest_cap, Building_blocks& result)
 {
   std::vector<int> uncovered(neighbours.size(), -1);
   for (std::size_t f = 0; f < neighbours.size(); ++f)
@@ -169,7 +172,9 @@ inline void add_joints(const std::vector<std::vector<std::size_t>>& neighbours, 
       bordering_cylinders.insert(bordering_cylinders.end(), result.block_cylinders[b].begin(),
                                  result.block_cylinders[b].end());
     sort_unique(bordering_cylinders);
-    if (bordering_cylinders.size() == 1) {
+    double bordered_area = 0.;
+    for (const auto& [b, edges] : border) bordered_area += result.blocks[b].area;
+    if (bordering_cylinders.size() == 1 && joint.area <= largest_cap * bordered_area) {
       absorb_cap(joint, border, result);
       continue;
     }
@@ -202,7 +207,7 @@ Building_blocks building_blocks(const std::vector<Cylinder>& cylinders, const st
   Building_blocks result;
   result.large_overlaps = retract_small_overlaps(cylinders, covering, area, parameters);
   add_blocks(cylinders, covering, neighbours, area, parameters.minimum_block_area * total_area, result);
-  add_joints(neighbours, area, result);
+  add_joints(neighbours, area, parameters.largest_cap, result);
   add_block_adjacency(neighbours, result);
   return result;
 }

@@ -22,6 +22,9 @@ struct Building_block_parameters
   double containment = 0.8;
   double small_overlap = 0.2;
   double minimum_block_area = 0.001;  // as a fraction of the area of the shape
+  /// a joint that borders one cylinder joins its block when its area is at most this
+  /// times the area of the blocks it borders (a cap); a larger one stays a joint
+  double largest_cap = 1.;
 };
 
 struct Region

@@ -60,6 +60,9 @@ namespace internal {
 
 struct Boundary_refinement_parameters
 {
+  /// whether the graph cut runs (the named parameter `boundary_refinement`); without, the
+  /// parts are still cut at their steps and waists, as far as those are asked for
+  bool graph_cut = true;
   /// the faces within this many rings of a part boundary may change part
   std::size_t rings = 3;
   /// the weight of the cut length (in mean edge lengths) against the data term (in mean
