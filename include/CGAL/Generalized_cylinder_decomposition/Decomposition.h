@@ -281,9 +281,9 @@ public:
   (with the named parameters `step_splitting` and `waist_splitting`, each piece described
   by its own profiles), then, with the named parameter `boundary_refinement`, moves the
   boundaries between the parts by a graph cut over the faces near them (beyond the paper,
-  which does no boundary optimization): each face
-  may go to a nearby part that describes it as well (it lies as near to the part's
-  profiles), and the cut moves to concave creases. Updates `face_part` and `parts`; a part
+  which does no boundary optimization): each face may go to a nearby part that describes
+  it as well (it lies as near to the part's profiles), and the cut moves to concave
+  creases. Does nothing when all three are off. Updates `face_part` and `parts`; a part
   left with no face is removed, and the parts are numbered again in the order of their
   first face.
 
