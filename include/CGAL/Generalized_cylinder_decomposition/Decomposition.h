@@ -77,7 +77,7 @@ struct Pipeline_parameters
 };
 
 // The tolerance epsilon of `measure`, in normalized units, if it has one (the package's
-// measure does); else the package's default.
+// measure does); else that of the package's measure at its defaults.
 template <class Measure>
 auto tolerance_of(const Measure& measure, int) -> decltype(double(measure.tolerance()))
 {
@@ -86,7 +86,7 @@ auto tolerance_of(const Measure& measure, int) -> decltype(double(measure.tolera
 template <class Measure>
 double tolerance_of(const Measure&, long)
 {
-  return 0.005;
+  return Cylindricity_measure<typename Measure::Geom_traits>().tolerance();
 }
 
 // The measure of the decomposition: the one given as a named parameter; else, for the
@@ -591,9 +591,10 @@ private:
   std::vector<internal::Profile_cut> cuts_of(const internal::Part_profiles& part) const
   {
     const internal::Profile_step_parameters& p = parameters_.steps;
-    const std::vector<std::size_t> steps = p.split ? internal::profile_steps(part, p) : std::vector<std::size_t>();
+    const std::vector<double> radius = internal::profile_radii(part);
+    const std::vector<std::size_t> steps = p.split ? internal::profile_steps(radius, p) : std::vector<std::size_t>();
     const std::vector<std::size_t> waists =
-        p.split_at_waists ? internal::profile_waists(part, p) : std::vector<std::size_t>();
+        p.split_at_waists ? internal::profile_waists(radius, p) : std::vector<std::size_t>();
     return internal::steps_and_waists(steps, waists, p.plateau);
   }
 

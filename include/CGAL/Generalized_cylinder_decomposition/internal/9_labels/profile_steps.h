@@ -66,6 +66,14 @@ inline double profile_radius(const Part_profiles& part, std::size_t k)
   return length / (2. * 3.14159265358979323846);
 }
 
+// The radius of each profile of `part`, in order.
+inline std::vector<double> profile_radii(const Part_profiles& part)
+{
+  std::vector<double> radius(part.axis_points.size());
+  for (std::size_t k = 0; k < radius.size(); ++k) radius[k] = profile_radius(part, k);
+  return radius;
+}
+
 // Whether the radii on either side of the step after profile `k` stay, for `count`
 // profiles (as far as there are), nearer to the radius next to the step on their side than
 // to the other side's.
@@ -79,15 +87,15 @@ inline bool stays(const std::vector<double>& radius, std::size_t k, std::size_t 
   return true;
 }
 
-// The profiles of `part` after which it steps, in order; at least two profiles are left
-// on either side of each.
-inline std::vector<std::size_t> profile_steps(const Part_profiles& part, const Profile_step_parameters& parameters)
+// The profiles after which a part whose profiles have radii `radius` steps, in order; at
+// least two profiles are left on either side of each.
+inline std::vector<std::size_t> profile_steps(const std::vector<double>& radius,
+                                              const Profile_step_parameters& parameters)
 {
-  const std::size_t n = part.axis_points.size();
+  const std::size_t n = radius.size();
   std::vector<std::size_t> steps;
   if (n < 4) return steps;
-  std::vector<double> radius(n), change(n - 1);
-  for (std::size_t k = 0; k < n; ++k) radius[k] = profile_radius(part, k);
+  std::vector<double> change(n - 1);
   for (std::size_t k = 0; k + 1 < n; ++k) change[k] = std::abs(radius[k + 1] - radius[k]);
   for (std::size_t k = 1; k + 2 < n; ++k) {
     const double step = change[k];
@@ -144,14 +152,13 @@ inline void add_waists(const std::vector<double>& radius, std::size_t from, std:
   add_waists(radius, deepest + 1, to, parameters, waists);
 }
 
-// The profiles of `part` at which it narrows to a waist, in order.
-inline std::vector<std::size_t> profile_waists(const Part_profiles& part, const Profile_step_parameters& parameters)
+// The profiles at which a part whose profiles have radii `radius` narrows to a waist, in
+// order.
+inline std::vector<std::size_t> profile_waists(const std::vector<double>& radius,
+                                               const Profile_step_parameters& parameters)
 {
-  const std::size_t n = part.axis_points.size();
-  std::vector<double> radius(n);
-  for (std::size_t k = 0; k < n; ++k) radius[k] = profile_radius(part, k);
   std::vector<std::size_t> waists;
-  add_waists(radius, 0, n, parameters, waists);
+  add_waists(radius, 0, radius.size(), parameters, waists);
   return waists;
 }
 
