@@ -3,15 +3,16 @@
 //   psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf]
 //                 [--samples N] [--boundary-refinement on|off] [--joint-pricing on|off]
 //                 [--joint-measurement on|off] [--joint-parts on|off] [--step-splitting on|off]
-//                 [--waist-splitting on|off]
+//                 [--waist-splitting on|off] [--inner-and-outer-walls on|off]
 //
 // (`psb_benchmark --segment METHOD OFF SEG SAMPLES REFINEMENT PRICING MEASUREMENT PARTS
-// STEPS WAISTS` is what each child process runs.) `--samples`, `--boundary-refinement`,
-// `--joint-pricing`, `--joint-measurement`, `--joint-parts`, `--step-splitting` and
-// `--waist-splitting` set the decomposition's named parameters `number_of_samples`,
-// `boundary_refinement`, `joint_pricing`, `joint_measurement`, `joint_parts`,
-// `step_splitting` and `waist_splitting` (for trade-offs and ablations); by default, the
-// package's defaults.
+// STEPS WAISTS WALLS` is what each child process runs.) `--samples`, `--boundary-refinement`,
+// `--joint-pricing`, `--joint-measurement`, `--joint-parts`, `--step-splitting`,
+// `--waist-splitting` and `--inner-and-outer-walls` set the decomposition's named
+// parameters `number_of_samples`, `boundary_refinement`, `joint_pricing`,
+// `joint_measurement`, `joint_parts`, `step_splitting`, `waist_splitting` and
+// `inner_and_outer_walls` (for trade-offs and ablations); by default, the package's
+// defaults.
 // ROOT is laid out as ../shared/data/psb: off/<id>.off and seg/<id>/<id>_<k>.seg. Each
 // model is segmented by each method in a fresh process (so that its peak memory is its
 // own, its result does not depend on what ran before it, and a crash or hang of one
@@ -74,6 +75,7 @@ struct Gcd_settings
   bool joint_parts = true;
   bool step_splitting = true;
   bool waist_splitting = true;
+  bool inner_and_outer_walls = true;
 };
 
 bool on_or_off(const std::string& value)
@@ -115,13 +117,14 @@ Options parse(int argc, char** argv)
     else if (key == "--joint-parts") o.gcd.joint_parts = on_or_off(value);
     else if (key == "--step-splitting") o.gcd.step_splitting = on_or_off(value);
     else if (key == "--waist-splitting") o.gcd.waist_splitting = on_or_off(value);
+    else if (key == "--inner-and-outer-walls") o.gcd.inner_and_outer_walls = on_or_off(value);
     else throw std::invalid_argument("unknown option " + key);
   }
   if (o.data.empty() || o.out.empty())
     throw std::invalid_argument("usage: psb_benchmark --data ROOT --out DIR [--ids 1,2,...] [--methods gcd,sdf,mcf] "
                                 "[--samples N] [--boundary-refinement on|off] [--joint-pricing on|off] "
                                 "[--joint-measurement on|off] [--joint-parts on|off] [--step-splitting on|off] "
-                                "[--waist-splitting on|off]");
+                                "[--waist-splitting on|off] [--inner-and-outer-walls on|off]");
   for (const auto& m : o.methods)
     if (m != "gcd" && m != "sdf" && m != "mcf") throw std::invalid_argument("unknown method " + m);
   if (o.ids.empty())
@@ -208,7 +211,8 @@ std::vector<std::size_t> segment(const std::string& method, const Gcd_settings& 
                         .joint_measurement(gcd.joint_measurement)
                         .joint_parts(gcd.joint_parts)
                         .step_splitting(gcd.step_splitting)
-                        .waist_splitting(gcd.waist_splitting);
+                        .waist_splitting(gcd.waist_splitting)
+                        .inner_and_outer_walls(gcd.inner_and_outer_walls);
     if (gcd.samples == 0) CGAL::generalized_cylinder_decomposition(mesh, map, np);
     else CGAL::generalized_cylinder_decomposition(mesh, map, np.number_of_samples(gcd.samples));
     stages = {statistics.sampling_seconds,       statistics.local_cylinder_seconds, statistics.merging_seconds,
@@ -267,11 +271,11 @@ Run run_in_child(const std::string& method, const Gcd_settings& gcd, const fs::p
   const std::string samples = std::to_string(gcd.samples), refinement = gcd.boundary_refinement ? "on" : "off",
                     pricing = gcd.joint_pricing ? "on" : "off", measurement = gcd.joint_measurement ? "on" : "off",
                     parts = gcd.joint_parts ? "on" : "off", steps = gcd.step_splitting ? "on" : "off",
-                    waists = gcd.waist_splitting ? "on" : "off";
+                    waists = gcd.waist_splitting ? "on" : "off", walls = gcd.inner_and_outer_walls ? "on" : "off";
   const Child_process::Result child = Child_process::run_this_program(
       "psb_benchmark",
       {"--segment", method, off.string(), seg.string(), samples, refinement, pricing, measurement, parts, steps,
-       waists},
+       waists, walls},
       900);
   Run run;
   run.ok = child.ok;
@@ -444,11 +448,11 @@ void write_summaries(const fs::path& out, const Sums_by_group& sums)
 
 int main(int argc, char** argv)
 {
-  if (argc == 12 && std::string(argv[1]) == "--segment")
+  if (argc == 13 && std::string(argv[1]) == "--segment")
     return segment_in_this_process(
         argv[2], argv[3], argv[4],
         Gcd_settings{std::stoul(argv[5]), on_or_off(argv[6]), on_or_off(argv[7]), on_or_off(argv[8]),
-                     on_or_off(argv[9]), on_or_off(argv[10]), on_or_off(argv[11])});
+                     on_or_off(argv[9]), on_or_off(argv[10]), on_or_off(argv[11]), on_or_off(argv[12])});
   Options options;
   try {
     options = parse(argc, argv);

@@ -82,8 +82,8 @@ in the input's coordinates.
        package's parameters (`description_length`, `profile_weight`, `tolerance`,
        `cylindricity_threshold`, `cylindricity_measure`, `cover_solver`,
        `overlapping_cover`, `boundary_refinement`, `joint_pricing`, `joint_measurement`,
-       `joint_parts`, `step_splitting`, `waist_splitting`, `generalized_cylinders`,
-       `statistics`) to chain the others in any order; a chain of CGAL's parameters alone
+       `joint_parts`, `step_splitting`, `waist_splitting`, `inner_and_outer_walls`,
+       `generalized_cylinders`, `statistics`) to chain the others in any order; a chain of CGAL's parameters alone
        is accepted too.
 
 \cgalNamedParamsBegin
@@ -195,6 +195,21 @@ in the input's coordinates.
                           refined (beyond the paper, whose measure prices a smooth waist as a
                           varying profile and keeps a region no cylinder describes whole);
                           not done for an overlapping cover}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{inner_and_outer_walls}
+    \cgalParamDescription{whether each local cylinder follows the wall its sample lies on
+                          (paper, Figure 15): where a plane cuts a hollow part (a cup, a
+                          pipe) in nested closed profiles around the axis, a sample on the
+                          outer wall gets a cylinder of the outer profiles, one on the inner
+                          wall of the inner ones. Each wall is then described by cylinders of
+                          its own, and a part described along an outer wall takes in the part
+                          of the wall just inside it, which becomes one of its
+                          `Generalized_cylinder::inner_walls`. Without it, every cylinder
+                          follows the innermost profile around its axis, and a hollow part's
+                          outer wall has no cylinder of its own. The parts are joined when the
+                          boundaries are refined, so not for an overlapping cover}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

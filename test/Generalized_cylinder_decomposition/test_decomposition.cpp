@@ -138,6 +138,14 @@ const Synthetic_shapes::Labeled_shape& shape_named(const std::string& name)
   throw std::invalid_argument("no synthetic shape " + name);
 }
 
+// The shape of the proportions catalogue named `name`, made.
+Synthetic_shapes::Labeled_shape proportions_shape_named(const std::string& name)
+{
+  for (const auto& entry : Synthetic_shapes::proportions_catalogue_entries())
+    if (entry.name == name) return entry.make();
+  throw std::invalid_argument("no synthetic shape " + name);
+}
+
 // The free function's contract on one decomposition: every face in exactly one part,
 // ids 0 .. n - 1, one cylinder per part listing its faces, measured parts well formed.
 void expect_every_face_in_one_part(const Synthetic_shapes::Labeled_shape& shape, const Decomposed& d)
@@ -505,11 +513,7 @@ TEST(Decomposition, AChainThroughAWideJointIsMeasuredAcrossIt)
 // the limbs, which pays for its area.
 TEST(Decomposition, ABodyNoCylinderDescribesIsAPartOfItsOwn)
 {
-  const auto& entries = Synthetic_shapes::proportions_catalogue_entries();
-  const auto entry = std::find_if(entries.begin(), entries.end(),
-                                  [](const auto& e) { return e.name == "limbed_body_1000_060"; });
-  ASSERT_NE(entry, entries.end());
-  const Synthetic_shapes::Labeled_shape shape = entry->make();
+  const Synthetic_shapes::Labeled_shape shape = proportions_shape_named("limbed_body_1000_060");
   const Decomposed parts = decompose(shape.mesh);
   const Decomposed absorbed = decompose(shape.mesh, CGAL::parameters::joint_parts(false));
   const double parts_error = error_against_truth(parts, shape);
@@ -525,6 +529,48 @@ TEST(Decomposition, ABodyNoCylinderDescribesIsAPartOfItsOwn)
   EXPECT_LT(parts_error, 0.08);
   EXPECT_EQ(joint_parts(absorbed), 0);
   EXPECT_GT(absorbed_error, 0.12);
+}
+
+// A cup with a thick wall (0.12 of its 0.2 radius): a plane across its body cuts an inner
+// and an outer profile. By default (inner_and_outer_walls) a local cylinder follows the
+// wall its sample lies on, each wall is described by its own cylinder, and the part
+// described along the outer wall takes in the inner wall's part: the body is one part, the
+// handle another, and the body holds its inner wall's description. Without it, every
+// cylinder follows the inner wall, and the outer wall has none of its own.
+TEST(Decomposition, AHollowPartIsDescribedAlongBothWalls)
+{
+  const Synthetic_shapes::Labeled_shape shape = proportions_shape_named("cup_wall_120");
+  const Decomposed walls = decompose(shape.mesh);
+  const Decomposed innermost = decompose(shape.mesh, CGAL::parameters::inner_and_outer_walls(false));
+  const double walls_error = error_against_truth(walls, shape);
+  const double innermost_error = error_against_truth(innermost, shape);
+  std::printf("thick cup: %zu parts, 1 - Rand index %.4f; following the innermost wall %zu, %.4f\n", walls.parts,
+              walls_error, innermost.parts, innermost_error);
+  EXPECT_EQ(walls.parts, 2u);
+  EXPECT_LT(walls_error, innermost_error);
+  // the mean distance of a section's points to its axis point
+  const auto radius = [](const auto& section) {
+    double sum = 0.;
+    for (const auto& p : section.points)
+      sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(p, section.axis_point)));
+    return sum / double(section.points.size());
+  };
+  std::size_t hollow = 0;
+  for (const auto& part : walls.cylinders) {
+    if (part.inner_walls.empty()) continue;
+    ++hollow;
+    ASSERT_EQ(part.inner_walls.size(), 1u);
+    const auto& inner = part.inner_walls.front();
+    EXPECT_EQ(inner.part, part.part);
+    ASSERT_FALSE(part.control_sections.empty());
+    ASSERT_FALSE(inner.control_sections.empty());
+    EXPECT_EQ(part.control_sections.front().wall, 1u);
+    EXPECT_EQ(inner.control_sections.front().wall, 0u);
+    EXPECT_NEAR(radius(part.control_sections.front()), 0.2, 0.02);
+    EXPECT_NEAR(radius(inner.control_sections.front()), 0.08, 0.02);
+  }
+  EXPECT_EQ(hollow, 1u);
+  for (const auto& part : innermost.cylinders) EXPECT_TRUE(part.inner_walls.empty());
 }
 
 // A shaft that narrows at a shoulder: the measure prices the step by the control profiles
@@ -744,17 +790,22 @@ std::vector<Cover_only> kept(const Face_grid& grid, const std::vector<Cover_only
 
 // A large cylinder (the left half of the grid) and a smaller one overlapping it on 20% to
 // 80% of its own area: kept when the overlap is one piece (a limb that continues the
-// body), dropped when the overlap is two (it runs across the body, in and out again), and
-// dropped when it lies mostly inside.
+// body), dropped when the overlap is two and at least 40% of it (it runs across the body,
+// in and out again), kept when the two pieces are less (a handle, on the body at its two
+// ends), and dropped when it lies mostly inside.
 TEST(Building_blocks, CylindersCrossingOrInsideALargerOneAreDropped)
 {
   const Face_grid grid(20, 20);
   const Cover_only body = cover_of({grid.box(0, 9, 0, 19)});
   const Cover_only limb = cover_of({grid.box(5, 15, 2, 7)});  // 30 of its 66 faces on the body
-  const Cover_only across = cover_of({grid.box(5, 15, 2, 2), grid.box(5, 15, 7, 7), grid.box(15, 15, 3, 6)});
+  // 16 of its 32 faces on the body, in two rows
+  const Cover_only across = cover_of({grid.box(2, 15, 2, 2), grid.box(2, 15, 7, 7), grid.box(15, 15, 3, 6)});
+  // 10 of its 26 faces on the body, in two rows
+  const Cover_only handle = cover_of({grid.box(5, 15, 2, 2), grid.box(5, 15, 7, 7), grid.box(15, 15, 3, 6)});
   const Cover_only inside = cover_of({grid.box(2, 5, 2, 5), grid.box(10, 10, 2, 2)});
   EXPECT_EQ(kept(grid, {body, limb}).size(), 2u);
   EXPECT_EQ(kept(grid, {body, across}).size(), 1u);
+  EXPECT_EQ(kept(grid, {body, handle}).size(), 2u);
   EXPECT_EQ(kept(grid, {body, inside}).size(), 1u);
   // the one dropped is the smaller, whichever comes first
   const std::vector<Cover_only> left = kept(grid, {across, body});

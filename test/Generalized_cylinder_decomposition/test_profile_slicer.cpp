@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -235,6 +236,54 @@ TEST(Profile_slicer, AroundPicksTheLoopEnclosingTheAxisPoint)
   double mean_x = 0.;
   for (const Point_3& p : nearest->points) mean_x += p.x() / double(nearest->points.size());
   EXPECT_NEAR(mean_x, near_arm, 0.02);
+}
+
+// A pipe cut across: two closed profiles enclose its axis, the inner wall (radius
+// 0.15 - wall) and the outer one (0.15). Walls are counted from the innermost; a wall past
+// the outermost is the outermost; and the wall through a point of the surface is the one it
+// lies on.
+TEST(Profile_slicer, WallsAreCountedFromTheInnermost)
+{
+  const double wall = 0.06;
+  const auto& entries = Synthetic_shapes::proportions_catalogue_entries();
+  const auto entry = std::find_if(entries.begin(), entries.end(), [](const auto& e) { return e.name == "pipe_wall_060"; });
+  ASSERT_NE(entry, entries.end());
+  const Synthetic_shapes::Labeled_shape pipe = entry->make();
+  const Slicer slicer(pipe.mesh);
+  const Plane_3 plane(Point_3(0, 0, 0.43), Kernel::Vector_3(0.1, 0, 1));  // tilted a little
+  const Point_3 axis_point(0, 0, 0.43);
+  const auto mean_radius = [&](const Profile& profile) {
+    double sum = 0.;
+    for (const Point_3& p : profile.points) sum += std::sqrt(CGAL::to_double(CGAL::squared_distance(p, axis_point)));
+    return sum / double(profile.points.size());
+  };
+  Profile profile;
+  bool encloses = false;
+  // the tilt stretches each circle into an ellipse, up to 1 / cos(atan(0.1)) = 1.005 times
+  ASSERT_TRUE(slicer.profile_of_wall(plane, axis_point, 0, profile, &encloses));
+  EXPECT_TRUE(encloses);
+  EXPECT_NEAR(mean_radius(profile), 0.15 - wall, 0.002);
+  ASSERT_TRUE(slicer.profile_of_wall(plane, axis_point, 1, profile, &encloses));
+  EXPECT_TRUE(encloses);
+  EXPECT_NEAR(mean_radius(profile), 0.15, 0.002);
+  ASSERT_TRUE(slicer.profile_of_wall(plane, axis_point, 5, profile, &encloses));
+  EXPECT_NEAR(mean_radius(profile), 0.15, 0.002);
+  // wall 0 is what profile_around gives
+  const std::optional<Profile> around = slicer.profile_around(plane, axis_point);
+  ASSERT_TRUE(slicer.profile_of_wall(plane, axis_point, 0, profile));
+  ASSERT_TRUE(around);
+  EXPECT_EQ(around->points, profile.points);
+  // points on either wall, in the plane: x = 0 at the axis, z from the tilt
+  const auto on_plane = [](double x, double y) { return Point_3(x, y, 0.43 - 0.1 * x); };
+  EXPECT_EQ(slicer.wall_through(plane, axis_point, on_plane(0, 0.15 - wall)), 0u);
+  EXPECT_EQ(slicer.wall_through(plane, axis_point, on_plane(0, -0.15)), 1u);
+  EXPECT_EQ(slicer.wall_through(plane, axis_point, on_plane(-0.15 + wall, 0)), 0u);
+  // a point inside the wall itself is enclosed by the outer profile alone: every wall is it
+  for (std::size_t w : {0u, 1u}) {
+    ASSERT_TRUE(slicer.profile_of_wall(plane, Point_3(0.15 - wall / 2, 0, 0.43), w, profile, &encloses));
+    EXPECT_TRUE(encloses);
+    EXPECT_NEAR(mean_radius(profile), 0.15, 0.002);
+  }
 }
 
 TEST(Profile_slicer, WorksOnPolyhedron)

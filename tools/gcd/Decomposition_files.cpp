@@ -44,6 +44,16 @@ json control_profiles_json(const Cylinder& part)
   return profiles;
 }
 
+json part_json(const Cylinder& part);
+
+// a hollow part's inner walls, each as a part is written
+json inner_walls_json(const Cylinder& part)
+{
+  json walls = json::array();
+  for (const Cylinder& wall : part.inner_walls) walls.push_back(part_json(wall));
+  return walls;
+}
+
 json part_json(const Cylinder& part)
 {
   json axis = json::array();
@@ -60,7 +70,8 @@ json part_json(const Cylinder& part)
           {"chained_cylinders", part.chained_cylinders},
           {"axis", axis},
           {"axis_control_points", part.axis_control_points},
-          {"control_profiles", control_profiles_json(part)}};
+          {"control_profiles", control_profiles_json(part)},
+          {"inner_walls", inner_walls_json(part)}};
 }
 
 json statistics_json(const CGAL::Generalized_cylinder_decomposition::Decomposition_statistics& s)
@@ -101,6 +112,7 @@ json parameters_json(const Decomposition_options& options)
           {"joint_pricing", options.joint_pricing},
           {"joint_measurement", options.joint_measurement},
           {"joint_parts", options.joint_parts},
+          {"inner_and_outer_walls", options.inner_and_outer_walls},
           {"step_splitting", options.step_splitting},
           {"waist_splitting", options.waist_splitting},
           {"threads", options.threads}};

@@ -59,6 +59,9 @@ void add_decomposition_options(CLI::App& command, Decomposition_options& options
                    "a chain through a joint is measured on its pieces' sections alone, none cut across the joint");
   command.add_flag("!--no-joint-parts", options.joint_parts,
                    "no joint is a part of its own: every joint goes to a neighbouring part");
+  command.add_flag("!--no-inner-and-outer-walls", options.inner_and_outer_walls,
+                   "every cylinder follows the innermost wall around its axis, and a hollow part's outer wall "
+                   "has none of its own");
   command.add_flag("!--no-step-splitting", options.step_splitting,
                    "no part is cut where its profile steps (the paper's behaviour)");
   command.add_flag("!--no-waist-splitting", options.waist_splitting,
@@ -93,6 +96,7 @@ std::vector<std::string> as_arguments(const Decomposition_options& options)
   if (!options.joint_pricing) arguments.push_back("--no-joint-pricing");
   if (!options.joint_measurement) arguments.push_back("--no-joint-measurement");
   if (!options.joint_parts) arguments.push_back("--no-joint-parts");
+  if (!options.inner_and_outer_walls) arguments.push_back("--no-inner-and-outer-walls");
   if (!options.step_splitting) arguments.push_back("--no-step-splitting");
   if (!options.waist_splitting) arguments.push_back("--no-waist-splitting");
   return arguments;

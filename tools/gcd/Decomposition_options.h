@@ -28,6 +28,7 @@ struct Decomposition_options
   bool joint_pricing = true;
   bool joint_measurement = true;
   bool joint_parts = true;
+  bool inner_and_outer_walls = true;
   bool step_splitting = true;
   bool waist_splitting = true;
   unsigned int threads = 0;  // 0: as many as TBB takes

@@ -51,6 +51,7 @@ bool run_stages(Decomposed_mesh& result, const Decomposition_options& options, P
                        .joint_pricing(options.joint_pricing)
                        .joint_measurement(options.joint_measurement)
                        .joint_parts(options.joint_parts)
+                       .inner_and_outer_walls(options.inner_and_outer_walls)
                        .step_splitting(options.step_splitting)
                        .waist_splitting(options.waist_splitting)
                        .boundary_refinement(options.boundary_refinement)

@@ -6,6 +6,7 @@
 #ifndef CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_CROSS_SECTION_H
 #define CGAL_GENERALIZED_CYLINDER_DECOMPOSITION_CROSS_SECTION_H
 
+#include <cstddef>
 #include <vector>
 
 namespace CGAL {
@@ -38,6 +39,10 @@ struct Cross_section
   std::vector<Point_3> points;
   /// whether the polyline is closed
   bool closed = true;
+  /// which wall around the axis point the profile is, counted from the innermost closed
+  /// profile that encloses it (0): the outer wall of a hollow part is 1 (see
+  /// `Profile_slicer::profile_of_wall()`)
+  std::size_t wall = 0;
 };
 
 }  // namespace Generalized_cylinder_decomposition

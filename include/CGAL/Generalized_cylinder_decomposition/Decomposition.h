@@ -29,6 +29,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/6_blocks_and_joints/containment.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/7_candidates/candidates.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/boundary_refinement.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/inner_walls.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/profile_steps.h>
 
 #include <CGAL/Default.h>
@@ -191,7 +192,8 @@ public:
          stages take: `number_of_samples`, `random_seed`, `cylindricity_threshold`,
          `description_length`, `profile_weight`, `tolerance`, `cylindricity_measure`,
          `joint_pricing`, `joint_measurement`, `joint_parts`, `step_splitting`,
-         `waist_splitting`, `callback`, `vertex_point_map` and `geom_traits`; the others
+         `waist_splitting`, `inner_and_outer_walls`, `callback`, `vertex_point_map` and
+         `geom_traits`; the others
          are ignored
 
   \throws Invalid_input for a mesh without faces or extent, a face that is not a
@@ -283,7 +285,9 @@ public:
   boundaries between the parts by a graph cut over the faces near them (beyond the paper,
   which does no boundary optimization): each face may go to a nearby part that describes
   it as well (it lies as near to the part's profiles), and the cut moves to concave
-  creases. Does nothing when all three are off. Updates `face_part` and `parts`; a part
+  creases. Last, with the named parameter `inner_and_outer_walls`, a part described along
+  a hollow part's outer wall takes in the part of the wall inside it, as one of its
+  `inner_walls`. Does nothing when all four are off. Updates `face_part` and `parts`; a part
   left with no face is removed, and the parts are numbered again in the order of their
   first face.
 
@@ -408,6 +412,8 @@ private:
     p.boundaries.graph_cut =
         choose_parameter(get_parameter(np, internal_np::gcd_boundary_refinement), p.boundaries.graph_cut);
     p.steps.split = choose_parameter(get_parameter(np, internal_np::gcd_step_splitting), p.steps.split);
+    p.local.follow_walls =
+        choose_parameter(get_parameter(np, internal_np::gcd_inner_and_outer_walls), p.local.follow_walls);
     p.steps.split_at_waists =
         choose_parameter(get_parameter(np, internal_np::gcd_waist_splitting), p.steps.split_at_waists);
     if (p.number_of_samples == 0 || !(p.local.cylindricity_threshold > 0.))
@@ -548,11 +554,22 @@ private:
         id = kept.size();
         kept.push_back(std::move(parts[face_part[f]]));
         kept.back().part = id;
+        for (Part& wall : kept.back().inner_walls) wall.part = id;
       }
       kept[id].faces.push_back(face_list_[f]);
       face_part[f] = id;
     }
     parts = std::move(kept);
+  }
+
+  // Each part that is the inner wall of another (see inner_walls.h) joins it, as one of
+  // its `inner_walls`; the parts are left to be numbered again.
+  void join_inner_walls(std::vector<Part>& parts, std::vector<std::size_t>& face_part) const
+  {
+    const std::vector<std::size_t> outer = internal::outer_wall_parts(slicer_, parts, face_part);
+    for (std::size_t p = 0; p < parts.size(); ++p)
+      if (outer[p] != p) parts[outer[p]].inner_walls.push_back(parts[p]);
+    for (std::size_t& id : face_part) id = outer[id];
   }
 
   Part part(const internal::Candidate& candidate, const std::vector<std::size_t>& faces_of, std::size_t id) const
@@ -776,7 +793,7 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
 {
   CGAL_precondition(parts.size() == part_candidates_.size());
   const bool splits = parameters_.steps.split || parameters_.steps.split_at_waists;
-  if (!splits && !parameters_.boundaries.graph_cut) return true;
+  if (!splits && !parameters_.boundaries.graph_cut && !parameters_.local.follow_walls) return true;
   std::vector<std::size_t> refined = face_part;
   std::vector<Part> pieces = parts;
   const bool done = run_stage(Stage::refined, 0.96, 0.99, [&] {
@@ -792,6 +809,7 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
   if (!done) return false;
   face_part = std::move(refined);
   parts = std::move(pieces);
+  if (parameters_.local.follow_walls) join_inner_walls(parts, face_part);
   reassign_faces(parts, face_part);
   statistics_.parts = parts.size();
   return true;

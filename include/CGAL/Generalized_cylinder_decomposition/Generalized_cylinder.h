@@ -76,6 +76,10 @@ struct Generalized_cylinder
   /// how many cylinders were chained into this part through joints (1 for a single one,
   /// 0 for a part that is a joint alone)
   std::size_t chained_cylinders = 0;
+  /// for a hollow part (a cup, a pipe), whose description follows its outer wall: the
+  /// description of each wall inside it (paper, Figure 15), whose faces are among `faces`
+  /// and whose `part` is this part's; empty otherwise
+  std::vector<Generalized_cylinder> inner_walls;
 };
 
 }  // namespace Generalized_cylinder_decomposition

@@ -31,6 +31,7 @@
   CGAL_GCD_PARAMETER(gcd_joint_parts_t, joint_parts)                     \
   CGAL_GCD_PARAMETER(gcd_step_splitting_t, step_splitting)               \
   CGAL_GCD_PARAMETER(gcd_waist_splitting_t, waist_splitting)             \
+  CGAL_GCD_PARAMETER(gcd_inner_and_outer_walls_t, inner_and_outer_walls) \
   CGAL_GCD_PARAMETER(gcd_generalized_cylinders_t, generalized_cylinders) \
   CGAL_GCD_PARAMETER(gcd_statistics_t, statistics)                       \
   CGAL_GCD_PARAMETER(gcd_number_of_profiles_t, number_of_profiles)       \
@@ -52,6 +53,7 @@ enum gcd_joint_measurement_t { gcd_joint_measurement };
 enum gcd_joint_parts_t { gcd_joint_parts };
 enum gcd_step_splitting_t { gcd_step_splitting };
 enum gcd_waist_splitting_t { gcd_waist_splitting };
+enum gcd_inner_and_outer_walls_t { gcd_inner_and_outer_walls };
 enum gcd_generalized_cylinders_t { gcd_generalized_cylinders };
 enum gcd_statistics_t { gcd_statistics };
 enum gcd_number_of_profiles_t { gcd_number_of_profiles };

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 #include <unordered_set>
 #include <vector>
 
@@ -290,6 +291,55 @@ public:
     if (encloses) *encloses = nearest_encloses;
     return found;
   }
+
+  /*!
+  the closed profile of `plane` that is wall number `wall` around `axis_point`, counted
+  from the innermost of those that enclose the projection of `axis_point` (0), written to
+  `profile`: where a hollow part (a cup, a pipe) is cut, the innermost is its inner wall
+  and the next its outer wall. Where fewer profiles enclose the point, the outermost of
+  them; where none does, the profile `profile_around()` returns. With `wall` 0, exactly
+  what `profile_around()` returns. Returns whether there is a profile; `encloses`, if not
+  null, tells whether it encloses the axis point.
+  */
+  bool profile_of_wall(const Plane_3& plane, const Point_3& axis_point, std::size_t wall, Profile& profile,
+                       bool* encloses = nullptr) const
+  {
+    if (wall == 0 || tree_.empty()) return profile_around(plane, axis_point, profile, encloses);
+    const Point_3 center = gt_.construct_projected_point_3_object()(plane, axis_point);
+    const internal::Plane_frame frame(internal::to_array(plane.orthogonal_vector()));
+    thread_local std::vector<Crossed_loop> loops;
+    enclosing_loops_along(plane, center, frame, frame.u, wall + 1, std::numeric_limits<double>::infinity(), loops);
+    if (loops.empty()) return profile_around(plane, axis_point, profile, encloses);
+    std::swap(profile, loops[std::min(wall, loops.size() - 1)].profile);
+    if (encloses) *encloses = true;
+    return true;
+  }
+
+  /*!
+  the number of the wall around `axis_point` that passes nearest to `point`, a point of
+  the surface on `plane` (as `profile_of_wall()` counts walls): 0 for a part that is not
+  hollow there, 1 for the outer wall of a hollow one. It is 0 also where no closed
+  profile of `plane` encloses the projection of `axis_point`.
+  */
+  std::size_t wall_through(const Plane_3& plane, const Point_3& axis_point, const Point_3& point) const
+  {
+    if (tree_.empty()) return 0;
+    const Point_3 center = gt_.construct_projected_point_3_object()(plane, axis_point);
+    const internal::Plane_frame frame(internal::to_array(plane.orthogonal_vector()));
+    const internal::Vec3 c = internal::to_array(center);
+    const internal::Vec3 towards =
+        internal::sub(internal::to_array(gt_.construct_projected_point_3_object()(plane, point)), c);
+    const double distance = internal::norm(towards);
+    if (!(distance > 0.)) return 0;
+    thread_local std::vector<Crossed_loop> loops;
+    // the loops crossed up to the first one past the point decide it
+    enclosing_loops_along(plane, center, frame, internal::scale(towards, 1. / distance),
+                          std::numeric_limits<std::size_t>::max(), distance, loops);
+    std::size_t nearest = 0;
+    for (std::size_t k = 1; k < loops.size(); ++k)
+      if (std::abs(loops[k].distance - distance) < std::abs(loops[nearest].distance - distance)) nearest = k;
+    return nearest;
+  }
   /// @}
 
   /// \name Access
@@ -334,6 +384,57 @@ private:
     for (int k = 0; k < 3; ++k)
       length += (box.max(k) - box.min(k)) + std::max(std::abs(box.min(k)), std::abs(box.max(k)));
     return length > 0. ? length : 1.;
+  }
+
+  // A closed profile that encloses a point, and the distance from the point, along a ray,
+  // at which the ray crosses it first.
+  struct Crossed_loop
+  {
+    Profile profile;
+    double distance;
+  };
+
+  // The closed profiles of `plane` that enclose `center`, innermost first, as the ray from
+  // `center` along `direction` (in the plane) crosses them: at most `most` of them, and
+  // none past the first one crossed beyond `far`. Hits are taken by distance, ties by face
+  // index, so that the result does not depend on the tree's order.
+  void enclosing_loops_along(const Plane_3& plane, const Point_3& center, const internal::Plane_frame& frame,
+                             const internal::Vec3& direction, std::size_t most, double far,
+                             std::vector<Crossed_loop>& loops) const
+  {
+    using Ray_3 = typename Geom_traits::Ray_3;
+    using Hit = typename AABB_tree::template Intersection_and_primitive_id<Ray_3>::Type;
+    loops.clear();
+    const internal::Vec3 c = internal::to_array(center);
+    const Ray_3 ray(center, Vector_3(ray_length_ * direction[0], ray_length_ * direction[1], ray_length_ * direction[2]));
+    std::vector<Hit> hits;
+    tree_.all_intersections(ray, std::back_inserter(hits));
+    std::vector<std::tuple<double, std::size_t, std::size_t>> order;  // distance, face index, hit
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+      const Point_3* hit_point = boost::get<Point_3>(&hits[i].first);
+      const Point_3 start =
+          hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hits[i].first).source();
+      order.emplace_back(internal::norm(internal::sub(internal::to_array(start), c)),
+                         get(face_index_, hits[i].second), i);
+    }
+    std::sort(order.begin(), order.end());
+    const Walker walker = make_walker(plane);
+    std::vector<std::size_t> faces_seen;
+    Profile candidate;
+    for (const auto& [distance, face, i] : order) {
+      if (loops.size() >= most || (!loops.empty() && loops.back().distance > far)) break;
+      if (std::binary_search(faces_seen.begin(), faces_seen.end(), face)) continue;
+      const Point_3* hit_point = boost::get<Point_3>(&hits[i].first);
+      const Point_3 start =
+          hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hits[i].first).source();
+      const std::optional<Segment> first = start_segment(walker, plane, start, hits[i].second);
+      if (!first) continue;
+      walker.walk(*first, candidate);
+      for (face_descriptor f : candidate.faces) faces_seen.push_back(get(face_index_, f));
+      std::sort(faces_seen.begin(), faces_seen.end());
+      if (candidate.closed && internal::winding_number(candidate, frame, c) != 0)
+        loops.push_back(Crossed_loop{candidate, distance});
+    }
   }
 
   Walker make_walker(const Plane_3& plane) const

@@ -21,6 +21,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/swept_surface.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/AABB_tree_types.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/part_sections.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/inner_walls.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -100,9 +101,9 @@ inline double curve_radius(const Rectified_curve& curve)
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange, class PointRange>
 std::vector<Section_points> cross_sections_of_part(const Slicer& slicer, const TriangleMesh& tm,
                                                    const VertexPointMap& vpm, const FaceRange& part_faces,
-                                                   const PointRange& axis, double spacing)
+                                                   const PointRange& axis, double spacing, std::size_t wall)
 {
-  const std::vector<Part_section> sections = part_sections(slicer, tm, vpm, part_faces, axis, spacing);
+  const std::vector<Part_section> sections = part_sections(slicer, tm, vpm, part_faces, axis, spacing, wall);
   std::vector<Section_points> crossing = sections_with(sections, &Part_section::wall_length, 0.8);
   std::vector<Section_points> mostly_own = sections_with(sections, &Part_section::own_length, 0.5);
   return 2 * crossing.size() >= mostly_own.size() ? crossing : mostly_own;
@@ -244,7 +245,7 @@ Part_sweeps<Cylinder> part_sweeps(const Slicer& slicer, const TriangleMesh& tm, 
   for (std::vector<Vec3>& axis : axes)
     for (int round = 0; round <= centring_rounds && axis.size() >= 2; ++round) {
       const std::vector<Section_points> sections =
-          non_crossing_sections(cross_sections_of_part(slicer, tm, vpm, gc.faces, axis, spacing));
+          non_crossing_sections(cross_sections_of_part(slicer, tm, vpm, gc.faces, axis, spacing, part_wall(gc)));
       axis = axis_through_centroids(sections);
       if (!sections.empty()) sweeps.candidates.push_back(rectified_about_axis(sections, samples_per_profile));
     }
@@ -428,7 +429,8 @@ where the part's faces end along the axis, narrowed in four steps as the part na
 there, and closed by a fan, so that a flat end is closed flat and a rounded one rounded;
 at an end inside the shape, where it meets another part, its end ring is repeated there and left open: a fan
 there would lie across the other part. A part cut open by the mesh's border is an open
-strip. Parts without an axis (joints, or parts the measure could not describe) are left
+strip. Each wall of a hollow part (see `Generalized_cylinder::inner_walls`) is swept as a
+part of its own, along its own axis, through its own faces, and counts in `#G`. Parts without an axis (joints, or parts the measure could not describe) are left
 out and counted.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
@@ -501,10 +503,11 @@ approximate_shape(const TriangleMesh& tm, const CylinderRange& cylinders, Output
   std::vector<GCD::internal::Sliced_part> parts;
   std::vector<GCD::internal::Controlled_curve> curves;
   std::vector<const typename CylinderRange::value_type*> part_cylinders;
-  GCD::internal::budgeted_parts<ConcurrencyTag>(slicer, tm, vpm, cylinders, 0.01 * diagonal, profiles,
-                                                control_points, counts, parts, curves, part_cylinders);
+  const auto walls = GCD::internal::wall_cylinders(cylinders);
+  GCD::internal::budgeted_parts<ConcurrencyTag>(slicer, tm, vpm, walls, 0.01 * diagonal, profiles, control_points,
+                                                counts, parts, curves, part_cylinders);
   counts.cylinders = parts.size();
-  counts.parts_left_out = std::size_t(std::distance(cylinders.begin(), cylinders.end())) - parts.size();
+  counts.parts_left_out = walls.size() - parts.size();
   GCD::internal::write_soup(GCD::internal::swept_parts(slicer, tm, vpm, parts, curves, part_cylinders), output);
   return counts;
 }

@@ -15,6 +15,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/10_skeleton/axis_graph.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/10_skeleton/part_boundaries.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/inner_walls.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -43,7 +44,8 @@ std::vector<Vec3> centred_axis(const Slicer& slicer, const TriangleMesh& tm, con
 {
   std::vector<Vec3> axis;
   for (const Section_points& s :
-       sections_with(part_sections(slicer, tm, vpm, gc.faces, gc.axis, spacing), &Part_section::wall_length, 0.95)) {
+       sections_with(part_sections(slicer, tm, vpm, gc.faces, gc.axis, spacing, part_wall(gc)),
+                     &Part_section::wall_length, 0.95)) {
     const Vec3 centroid = polyline_centroid(s.points, s.closed);
     double radius = 0.;
     for (const Vec3& p : s.points) radius += norm(sub(p, centroid));

@@ -61,7 +61,7 @@ def read_mesh(path, return_repairs=False):
 def decompose(vertices, faces, samples=500, seed=1, tau=0.15, C=0.1, alpha=1.0, epsilon=0.005,
               overlapping=False, threads=None, progress=None, boundary_refinement=True,
               joint_pricing=True, joint_measurement=True, joint_parts=True, step_splitting=True,
-              waist_splitting=True):
+              waist_splitting=True, inner_and_outer_walls=True):
     """Decomposes a triangle mesh into generalized cylinders, as
     ``CGAL::generalized_cylinder_decomposition()`` does.
 
@@ -83,7 +83,10 @@ def decompose(vertices, faces, samples=500, seed=1, tau=0.15, C=0.1, alpha=1.0, 
     sections cut across the joint too; joint_parts: whether a joint may be a part of its own
     (a region no cylinder describes, as a sphere; the paper's section 7); step_splitting:
     whether a part is cut where its profile steps (beyond the paper); waist_splitting: whether
-    a part is cut at its waists, where it narrows and widens again (beyond the paper).
+    a part is cut at its waists, where it narrows and widens again (beyond the paper);
+    inner_and_outer_walls: whether each local cylinder follows the wall its sample lies on,
+    so that a hollow part's outer and inner walls are each described, and the part holds
+    both (its ``inner_walls``; the paper's Figure 15).
 
     Returns a :class:`Decomposition`: ``labels``, the (m,) int64 part of every face, which
     the bindings hand over without a copy; ``parts``, a list of :class:`Part` (faces, axis,
@@ -100,7 +103,8 @@ def decompose(vertices, faces, samples=500, seed=1, tau=0.15, C=0.1, alpha=1.0, 
     return _core._decompose(vertices, faces, samples, seed, float(tau), float(C), float(alpha),
                             float(epsilon), bool(overlapping), bool(boundary_refinement),
                             bool(joint_pricing), bool(joint_measurement), bool(joint_parts),
-                            bool(step_splitting), bool(waist_splitting), threads, progress)
+                            bool(step_splitting), bool(waist_splitting), bool(inner_and_outer_walls),
+                            threads, progress)
 
 
 def extract_curve_skeleton(decomposition):

@@ -20,7 +20,7 @@ struct Decomposition_parameters
   unsigned int seed;
   double tau, C, alpha, epsilon;
   bool overlapping, boundary_refinement, joint_pricing, joint_measurement, joint_parts, step_splitting,
-      waist_splitting;
+      waist_splitting, inner_and_outer_walls;
 };
 
 py::dict statistics_dict(const GCD::Decomposition_statistics& s)
@@ -67,6 +67,7 @@ GCD::Decomposition_statistics run(Decomposition_result& result, const Decomposit
                       .joint_parts(p.joint_parts)
                       .step_splitting(p.step_splitting)
                       .waist_splitting(p.waist_splitting)
+                      .inner_and_outer_walls(p.inner_and_outer_walls)
                       .number_of_samples(p.samples)
                       .random_seed(p.seed)
                       .generalized_cylinders(std::back_inserter(result.parts))
@@ -83,7 +84,7 @@ Decomposition_result decompose(const py::array& vertices, const py::array& faces
                                unsigned int seed, double tau, double C, double alpha, double epsilon,
                                bool overlapping, bool boundary_refinement, bool joint_pricing,
                                bool joint_measurement, bool joint_parts, bool step_splitting, bool waist_splitting,
-                               const py::object& threads, const py::object& progress)
+                               bool inner_and_outer_walls, const py::object& threads, const py::object& progress)
 {
   Run_control control(progress, threads);
   Decomposition_result result;
@@ -92,7 +93,7 @@ Decomposition_result decompose(const py::array& vertices, const py::array& faces
   const GCD::Decomposition_statistics statistics =
       run(result,
           {samples, seed, tau, C, alpha, epsilon, overlapping, boundary_refinement, joint_pricing, joint_measurement,
-           joint_parts, step_splitting, waist_splitting},
+           joint_parts, step_splitting, waist_splitting, inner_and_outer_walls},
           control);
   control.raise_if_stopped();
   if (statistics.cancelled) throw Cancelled();
@@ -158,6 +159,15 @@ void add_part_class(py::module_& module)
       .def_readonly("is_measured", &Cylinder::is_measured, "whether a cylinder describes the part")
       .def_readonly("chained_cylinders", &Cylinder::chained_cylinders,
                     "the cylinders chained through joints into this part")
+      .def_property_readonly(
+          "inner_walls",
+          [](const py::object& self) {
+            py::list walls;
+            for (const Cylinder& wall : self.cast<const Cylinder&>().inner_walls)
+              walls.append(py::cast(&wall, py::return_value_policy::reference_internal, self));
+            return walls;
+          },
+          "for a hollow part, described along its outer wall, the parts describing the walls inside it")
       .def("__repr__", [](const Cylinder& gc) {
         return "<cgal_gcd.Part " + std::to_string(gc.part) + ": " + std::to_string(gc.faces.size()) +
                " faces, cylindricity " + std::to_string(gc.cylindricity) + ">";
@@ -195,7 +205,7 @@ void add_decomposition_binding(py::module_& module)
              py::arg("tau"), py::arg("C"), py::arg("alpha"), py::arg("epsilon"), py::arg("overlapping"),
              py::arg("boundary_refinement"), py::arg("joint_pricing"), py::arg("joint_measurement"),
              py::arg("joint_parts"), py::arg("step_splitting"),
-             py::arg("waist_splitting"), py::arg("threads"), py::arg("progress"));
+             py::arg("waist_splitting"), py::arg("inner_and_outer_walls"), py::arg("threads"), py::arg("progress"));
 }
 
 }  // namespace gcd_python

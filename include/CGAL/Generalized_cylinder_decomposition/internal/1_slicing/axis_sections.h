@@ -86,39 +86,43 @@ inline std::vector<Axis_sample> resample_axis(const std::vector<Vec3>& axis, dou
 }
 
 // The profile of the plane through `point` with `normal`, around `point`, when it is a
-// cross-section of the part `point` is inside of: a closed profile that encloses it, or
-// an open one (cut off by a border). A closed profile that does not enclose it is of
-// some other part of the shape, and none is returned.
-template <class Slicer>
-std::optional<typename Slicer::Profile> enclosing_profile(const Slicer& slicer, const typename Slicer::Point_3& point,
-                                                          const typename Slicer::Vector_3& normal)
-{
-  bool encloses = false;
-  auto profile = slicer.profile_around(typename Slicer::Plane_3(point, normal), point, &encloses);
-  if (profile && profile->closed && !encloses) profile.reset();
-  return profile;
-}
-
-// The same, written to `profile`, whose storage is reused; returns whether there is one.
+// cross-section of the part `point` is inside of: a closed profile that encloses it (the
+// wall `wall` of those, see Profile_slicer::profile_of_wall), or an open one (cut off by a
+// border), written to `profile`, whose storage is reused. A closed profile that does not
+// enclose it is of some other part of the shape, and none is: returns whether there is one.
 template <class Slicer>
 bool enclosing_profile(const Slicer& slicer, const typename Slicer::Point_3& point,
-                       const typename Slicer::Vector_3& normal, typename Slicer::Profile& profile)
+                       const typename Slicer::Vector_3& normal, typename Slicer::Profile& profile,
+                       std::size_t wall = 0)
 {
   bool encloses = false;
-  if (!slicer.profile_around(typename Slicer::Plane_3(point, normal), point, profile, &encloses)) return false;
+  if (!slicer.profile_of_wall(typename Slicer::Plane_3(point, normal), point, wall, profile, &encloses)) return false;
   return !profile.closed || encloses;
 }
 
+// The same, returned.
 template <class Slicer>
-std::optional<typename Slicer::Profile> enclosing_profile(const Slicer& slicer, const Vec3& point, const Vec3& normal)
+std::optional<typename Slicer::Profile> enclosing_profile(const Slicer& slicer, const typename Slicer::Point_3& point,
+                                                          const typename Slicer::Vector_3& normal,
+                                                          std::size_t wall = 0)
 {
-  return enclosing_profile(slicer, typename Slicer::Point_3(point[0], point[1], point[2]),
-                           typename Slicer::Vector_3(normal[0], normal[1], normal[2]));
+  thread_local typename Slicer::Profile found;
+  if (!enclosing_profile(slicer, point, normal, found, wall)) return std::nullopt;
+  return typename Slicer::Profile(found);  // a copy holds no more storage than its points take
 }
 
-// The cross-sections at the samples, where `enclosing_profile` finds one.
+template <class Slicer>
+std::optional<typename Slicer::Profile> enclosing_profile(const Slicer& slicer, const Vec3& point, const Vec3& normal,
+                                                          std::size_t wall = 0)
+{
+  return enclosing_profile(slicer, typename Slicer::Point_3(point[0], point[1], point[2]),
+                           typename Slicer::Vector_3(normal[0], normal[1], normal[2]), wall);
+}
+
+// The cross-sections of the wall `wall` at the samples, where `enclosing_profile` finds one.
 template <class Slicer, class GeomTraits>
-std::vector<Cross_section<GeomTraits>> sections_along(const Slicer& slicer, const std::vector<Axis_sample>& samples)
+std::vector<Cross_section<GeomTraits>> sections_along(const Slicer& slicer, const std::vector<Axis_sample>& samples,
+                                                      std::size_t wall = 0)
 {
   using Point_3 = typename GeomTraits::Point_3;
   using Vector_3 = typename GeomTraits::Vector_3;
@@ -126,8 +130,8 @@ std::vector<Cross_section<GeomTraits>> sections_along(const Slicer& slicer, cons
   for (const Axis_sample& sample : samples) {
     const Point_3 p(sample.point[0], sample.point[1], sample.point[2]);
     const Vector_3 t(sample.tangent[0], sample.tangent[1], sample.tangent[2]);
-    if (auto profile = enclosing_profile(slicer, p, t))
-      sections.push_back(Cross_section<GeomTraits>{p, t, std::move(profile->points), profile->closed});
+    if (auto profile = enclosing_profile(slicer, p, t, wall))
+      sections.push_back(Cross_section<GeomTraits>{p, t, std::move(profile->points), profile->closed, wall});
   }
   return sections;
 }

@@ -44,18 +44,20 @@ std::vector<bool> own_faces(const Slicer& slicer, const TriangleMesh& tm, const 
   return own;
 }
 
-// The dense sections of the part made of `part_faces` along its axis, each cut once;
-// `sections_with` keeps those of them that lie mostly on the part.
+// The dense sections of the part made of `part_faces` along its axis, each cut once, of
+// the wall `wall` (see Cross_section::wall); `sections_with` keeps those of them that lie
+// mostly on the part.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange, class PointRange>
 std::vector<Part_section> part_sections(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
-                                        const FaceRange& part_faces, const PointRange& axis, double spacing)
+                                        const FaceRange& part_faces, const PointRange& axis, double spacing,
+                                        std::size_t wall = 0)
 {
   const std::vector<bool> own = own_faces(slicer, tm, part_faces);
   std::vector<Vec3> polyline;
   for (const auto& p : axis) polyline.push_back(to_array(p));
   std::vector<Part_section> sections;
   for (const Axis_sample& sample : resample_axis(polyline, spacing, 2, 512, Axis_ends::on_the_ends)) {
-    const auto profile = enclosing_profile(slicer, sample.point, sample.tangent);
+    const auto profile = enclosing_profile(slicer, sample.point, sample.tangent, wall);
     if (!profile || profile->points.size() < 2) continue;
     Part_section s{Section_points{sample.point, sample.tangent, {}, profile->closed}};
     for (std::size_t i = 0; i < profile->number_of_segments(); ++i) {

@@ -56,6 +56,9 @@ struct Local_cylinder_parameters
   /// how far from its profiles the sheet between them reaches, in plane spacings
   double sheet_distance = 1.;
   double cover_radius_factor = 1.5;
+  /// whether a local cylinder follows the wall its sample lies on (the outer wall of a
+  /// hollow part from a sample there); if not, every one follows the innermost wall
+  bool follow_walls = true;
 };
 
 template <class Evaluation, class FaceDescriptor>
@@ -71,12 +74,12 @@ struct Local_cylinder
   std::vector<std::vector<std::size_t>> section_faces;
 };
 
-// The profiles along the axis through `center` with `direction`, each with its faces:
-// the contiguous run of valid ones around the middle. Profiles are cut from the middle
+// The profiles of the wall `wall` along the axis through `center` with `direction`, each
+// with its faces: the contiguous run of valid ones around the middle. Profiles are cut from the middle
 // outwards, and each side stops at its first invalid one, since nothing past it is kept.
 template <class Slicer>
 std::vector<typename Slicer::Profile> profiles_along(const Slicer& slicer, const Vec3& center, const Vec3& direction,
-                                                     double half_length, std::size_t count,
+                                                     double half_length, std::size_t count, std::size_t wall,
                                                      std::vector<Vec3>& axis_points)
 {
   using Point_3 = typename Slicer::Point_3;
@@ -87,7 +90,7 @@ std::vector<typename Slicer::Profile> profiles_along(const Slicer& slicer, const
   const auto cut_at = [&](std::size_t j) {
     const double s = -half_length + 2. * half_length * double(j) / double(count - 1);
     points[j] = add(center, scale(direction, s));
-    cut[j] = enclosing_profile(slicer, Point_3(points[j][0], points[j][1], points[j][2]), normal);
+    cut[j] = enclosing_profile(slicer, Point_3(points[j][0], points[j][1], points[j][2]), normal, wall);
     return bool(cut[j]);
   };
   const std::size_t middle = count / 2;
@@ -247,21 +250,36 @@ std::vector<typename Slicer::face_descriptor> covered_faces(const Slicer& slicer
   return covered;
 }
 
-// The local cylinder along `axis` at `sample`, if its profiles can be cut and its
-// cylindricity is below the threshold.
+// The wall around the axis that the sample at `sample_point` lies on (0 unless
+// `parameters.follow_walls`): the middle plane of the local cylinder passes through it.
+template <class Slicer>
+std::size_t wall_of_sample(const Slicer& slicer, const Rosa_axis& axis, const Vec3& sample_point,
+                           const Local_cylinder_parameters& parameters)
+{
+  using Point_3 = typename Slicer::Point_3;
+  if (!parameters.follow_walls) return 0;
+  const Point_3 center(axis.axis_point[0], axis.axis_point[1], axis.axis_point[2]);
+  const typename Slicer::Plane_3 plane(
+      center, typename Slicer::Vector_3(axis.direction[0], axis.direction[1], axis.direction[2]));
+  return slicer.wall_through(plane, center, Point_3(sample_point[0], sample_point[1], sample_point[2]));
+}
+
+// The local cylinder along `axis` at the sample `sample_index`, at `sample_point`, if its
+// profiles can be cut and its cylindricity is below the threshold.
 template <class Slicer, class Measure>
 std::optional<Local_cylinder<typename Measure::Evaluation, typename Slicer::face_descriptor>>
-local_cylinder(const Slicer& slicer, const Measure& measure, std::size_t sample_index, const Rosa_axis& axis,
-               double normalization_length, const Local_cylinder_parameters& parameters)
+local_cylinder(const Slicer& slicer, const Measure& measure, std::size_t sample_index, const Vec3& sample_point,
+               const Rosa_axis& axis, double normalization_length, const Local_cylinder_parameters& parameters)
 {
   using Geom_traits = typename Measure::Geom_traits;
   using Point_3 = typename Geom_traits::Point_3;
   using Vector_3 = typename Geom_traits::Vector_3;
   const double half_length = parameters.half_length_factor * axis.radius;
   if (!(half_length > 0.)) return std::nullopt;
+  const std::size_t wall = wall_of_sample(slicer, axis, sample_point, parameters);
   std::vector<Vec3> axis_points;
   const auto profiles =
-      profiles_along(slicer, axis.axis_point, axis.direction, half_length, parameters.profiles, axis_points);
+      profiles_along(slicer, axis.axis_point, axis.direction, half_length, parameters.profiles, wall, axis_points);
   if (profiles.size() < 3) return std::nullopt;
 
   std::vector<Cross_section<Geom_traits>> sections;
@@ -271,7 +289,7 @@ local_cylinder(const Slicer& slicer, const Measure& measure, std::size_t sample_
     for (const auto& p : profiles[j].points) largest_radius = std::max(largest_radius, norm(sub(to_array(p), c)));
     sections.push_back(Cross_section<Geom_traits>{Point_3(c[0], c[1], c[2]),
                                                   Vector_3(axis.direction[0], axis.direction[1], axis.direction[2]),
-                                                  profiles[j].points, profiles[j].closed});
+                                                  profiles[j].points, profiles[j].closed, wall});
   }
   Local_cylinder<typename Measure::Evaluation, typename Slicer::face_descriptor> cylinder;
   cylinder.evaluation = measure(sections, normalization_length);
@@ -303,7 +321,7 @@ local_cylinders(const Slicer& slicer, const Measure& measure, const std::vector<
   const std::vector<Vec3> normals = face_normals(slicer);
   const auto process = [&](std::size_t i) {
     for (const Rosa_axis& axis : rosa_axes(slicer, samples[i], normals, parameters.rosa))
-      if (auto cylinder = local_cylinder(slicer, measure, i, axis, normalization_length, parameters))
+      if (auto cylinder = local_cylinder(slicer, measure, i, samples[i].point, axis, normalization_length, parameters))
         per_sample[i].push_back(std::move(*cylinder));
   };
   parallel_loop<ConcurrencyTag>(samples.size(), process, progress);

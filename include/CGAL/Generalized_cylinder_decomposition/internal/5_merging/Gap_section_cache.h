@@ -48,7 +48,7 @@ public:
   {
   }
 
-  // the sections between `a` and `b`, as gap_sections() cuts them: either kept ones,
+  // the sections between `a` and `b`, of the wall of `a`, as gap_sections() cuts them: either kept ones,
   // which are never changed nor erased, or `scratch` (given empty) when the gap has none
   // or is not kept. Kept sections are given by reference, not copied: a trial only reads
   // them, and only a merge that is made copies them (see Merged_sections).
@@ -57,9 +57,9 @@ public:
   {
     const Gap_ends ends = gap_ends(a, b);
     if (!(ends.length > 1.5 * spacing_)) return scratch;
-    const Key key = key_of(ends);
+    const Key key = key_of(ends, a.section.wall);
     if (const Sections* kept = find(key)) return *kept;
-    scratch = sections_in_gap<Slicer, GeomTraits>(slicer_, ends, spacing_);
+    scratch = sections_in_gap<Slicer, GeomTraits>(slicer_, ends, spacing_, a.section.wall);
     std::size_t points = 0;
     for (const auto& s : scratch) points += s.section.points.size();
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -78,7 +78,7 @@ public:
   }
 
 private:
-  using Key = std::array<double, 12>;
+  using Key = std::array<double, 13>;
 
   struct Key_hash
   {
@@ -103,10 +103,10 @@ private:
     return found == cut_.end() ? nullptr : &found->second;
   }
 
-  static Key key_of(const Gap_ends& ends)
+  static Key key_of(const Gap_ends& ends, std::size_t wall)
   {
     return {ends.p0[0], ends.p0[1], ends.p0[2], ends.t0[0], ends.t0[1], ends.t0[2],
-            ends.p1[0], ends.p1[1], ends.p1[2], ends.t1[0], ends.t1[1], ends.t1[2]};
+            ends.p1[0], ends.p1[1], ends.p1[2], ends.t1[0], ends.t1[1], ends.t1[2], double(wall)};
   }
 
   const Slicer& slicer_;

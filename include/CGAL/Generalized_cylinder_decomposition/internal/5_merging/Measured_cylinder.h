@@ -61,6 +61,13 @@ Vec3 section_direction(const Dense_section<GeomTraits>& s)
   return normalized(to_array(s.section.axis_direction));
 }
 
+// The wall its sections are of (see Cross_section::wall).
+template <class Cylinder>
+std::size_t wall_of(const Cylinder& cylinder)
+{
+  return cylinder.sections.empty() ? 0 : cylinder.sections.front().section.wall;
+}
+
 // Whether `Measure` can stop at a bound (the optional overload of the concept
 // CylindricityMeasure).
 template <class Measure, class SectionRange, class = void>

@@ -80,10 +80,11 @@ void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cyl
     axis.push_back(p);
   }
   if (axis.size() < 2) return;
+  const std::size_t wall = cylinder.sections.front().section.wall;
   std::vector<Dense_section<Geom_traits>> sections;
   for (const Axis_sample& sample : resample_axis(axis, spacing, 3, 512, Axis_ends::on_the_ends)) {
     Dense_section<Geom_traits> section;
-    if (cut_dense_section<Slicer, Geom_traits>(slicer, sample.point, sample.tangent, section))
+    if (cut_dense_section<Slicer, Geom_traits>(slicer, sample.point, sample.tangent, section, wall))
       sections.push_back(std::move(section));
   }
   sections = sections_on(sections, [&](std::size_t f) {

@@ -36,14 +36,16 @@ namespace Generalized_cylinder_decomposition {
 namespace internal {
 
 // A + B: the sections of both in order along the axis, measured, and the faces of both
-// and of the profiles cut in the gaps, which `gaps` gives (see Merged_sections). A merge
-// that costs at least `bound` is not made: it is left without its sections and faces,
+// and of the profiles cut in the gaps, which `gaps` gives (see Merged_sections). Two
+// cylinders of different walls are not merged. A merge that costs at least `bound` is not made: it is left without its sections and faces,
 // and may be left not valid as soon as the measure knows it.
 template <class Gaps, class Measure, class Cylinder>
 Cylinder merged_cylinder(Gaps& gaps, const Measure& measure, const Cylinder& a, const Cylinder& b,
                          double normalization_length, double bound = std::numeric_limits<double>::infinity())
 {
   Cylinder merged;
+  // the walls of a hollow part are two surfaces, described each by cylinders of its own
+  if (wall_of(a) != wall_of(b)) return merged;
   // one workspace per thread, which the trials of the thread take in turn
   thread_local Merge_workspace<typename Measure::Geom_traits> workspace;
   const Merged_sections<typename Measure::Geom_traits> trial(a.sections, b.sections, gaps, workspace);

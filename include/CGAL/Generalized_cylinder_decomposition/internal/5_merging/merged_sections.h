@@ -150,13 +150,13 @@ inline Vec3 hermite_tangent(const Vec3& p0, const Vec3& t0, const Vec3& p1, cons
   return normalized(add(add(scale(p0, d00), scale(t0, d10 * chord)), add(scale(p1, d01), scale(t1, d11 * chord))));
 }
 
-// The section of `slicer`'s mesh by the plane through `p` orthogonal to `tangent`, where
-// `enclosing_profile` finds one, with what of its profile `take(profile, out)` writes
-// into `out` (the profile's points, whether it is closed, its faces), centred on that;
-// false when there is no profile or `take` returns false.
+// The section of `slicer`'s mesh by the plane through `p` orthogonal to `tangent`, of
+// the wall `wall`, where `enclosing_profile` finds one, with what of its profile
+// `take(profile, out)` writes into `out` (the profile's points, whether it is closed, its
+// faces), centred on that; false when there is no profile or `take` returns false.
 template <class Slicer, class GeomTraits, class Take>
 bool cut_dense_section_taking(const Slicer& slicer, const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& out,
-                              const Take& take)
+                              const Take& take, std::size_t wall = 0)
 {
   using Point_3 = typename GeomTraits::Point_3;
   using Vector_3 = typename GeomTraits::Vector_3;
@@ -165,17 +165,19 @@ bool cut_dense_section_taking(const Slicer& slicer, const Vec3& p, const Vec3& t
   // Cut in a buffer of the thread, then copied: what is kept holds no more storage than it
   // takes, and the profiles walked and dropped on the way allocate nothing.
   thread_local typename Slicer::Profile profile;
-  if (!enclosing_profile(slicer, point, normal, profile) || !take(profile, out)) return false;
+  if (!enclosing_profile(slicer, point, normal, profile, wall) || !take(profile, out)) return false;
   out.section.axis_point = point;
   out.section.axis_direction = normal;
+  out.section.wall = wall;
   center_on_profile(out);
   return true;
 }
 
-// The section of `slicer`'s mesh by the plane through `p` orthogonal to `tangent`, where
-// `enclosing_profile` finds one, centred on its profile.
+// The section of `slicer`'s mesh by the plane through `p` orthogonal to `tangent`, of
+// the wall `wall`, where `enclosing_profile` finds one, centred on its profile.
 template <class Slicer, class GeomTraits>
-bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& out)
+bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& out,
+                       std::size_t wall = 0)
 {
   return cut_dense_section_taking<Slicer, GeomTraits>(
       slicer, p, tangent, out, [&slicer](const typename Slicer::Profile& profile, Dense_section<GeomTraits>& section) {
@@ -183,7 +185,8 @@ bool cut_dense_section(const Slicer& slicer, const Vec3& p, const Vec3& tangent,
         section.section.points = profile.points;
         section.section.closed = profile.closed;
         return true;
-      });
+      },
+      wall);
 }
 
 // The ends of the gap between two sections: their axis points, and their axis
@@ -223,20 +226,22 @@ std::vector<Dense_section<GeomTraits>> sections_in_gap_cut_by(const Gap_ends& en
   return cut_sections;
 }
 
-// The cut of sections_in_gap_cut_by() that is cut_dense_section() by `slicer`.
+// The cut of sections_in_gap_cut_by() that is cut_dense_section() by `slicer`, of the
+// wall `wall`.
 template <class Slicer, class GeomTraits>
-auto dense_section_cut(const Slicer& slicer)
+auto dense_section_cut(const Slicer& slicer, std::size_t wall = 0)
 {
-  return [&slicer](const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& section) {
-    return cut_dense_section<Slicer, GeomTraits>(slicer, p, tangent, section);
+  return [&slicer, wall](const Vec3& p, const Vec3& tangent, Dense_section<GeomTraits>& section) {
+    return cut_dense_section<Slicer, GeomTraits>(slicer, p, tangent, section, wall);
   };
 }
 
-// Sections cut along the Hermite curve between the ends, `spacing` apart.
+// Sections of the wall `wall` cut along the Hermite curve between the ends, `spacing` apart.
 template <class Slicer, class GeomTraits>
-std::vector<Dense_section<GeomTraits>> sections_in_gap(const Slicer& slicer, const Gap_ends& ends, double spacing)
+std::vector<Dense_section<GeomTraits>> sections_in_gap(const Slicer& slicer, const Gap_ends& ends, double spacing,
+                                                       std::size_t wall = 0)
 {
-  return sections_in_gap_cut_by<GeomTraits>(ends, spacing, dense_section_cut<Slicer, GeomTraits>(slicer));
+  return sections_in_gap_cut_by<GeomTraits>(ends, spacing, dense_section_cut<Slicer, GeomTraits>(slicer, wall));
 }
 
 // Sections cut by `cut` (as sections_in_gap_cut_by) along the Hermite curve between `a`
@@ -253,12 +258,12 @@ std::vector<Dense_section<GeomTraits>> gap_sections_cut_by(const Dense_section<G
 }
 
 // Sections cut along the Hermite curve between `a` and `b` where they are farther apart
-// than `spacing`, the tangents oriented along the way from `a` to `b`.
+// than `spacing`, the tangents oriented along the way from `a` to `b`, of the wall of `a`.
 template <class Slicer, class GeomTraits>
 std::vector<Dense_section<GeomTraits>> gap_sections(const Slicer& slicer, const Dense_section<GeomTraits>& a,
                                                     const Dense_section<GeomTraits>& b, double spacing)
 {
-  return gap_sections_cut_by(a, b, spacing, dense_section_cut<Slicer, GeomTraits>(slicer));
+  return gap_sections_cut_by(a, b, spacing, dense_section_cut<Slicer, GeomTraits>(slicer, a.section.wall));
 }
 
 // Turns the plane normals of `count` sections all one way along the axis, as the measure

@@ -79,7 +79,7 @@ std::vector<Cylinder> drop_contained_or_crossing(std::vector<Cylinder> cylinders
     for (const auto& [d, a] : shared_areas(cylinders[c].faces, covering, area)) {
       if (d == c || dropped[c] || !larger(d, c)) continue;
       dropped[c] = a >= parameters.containment * own[c] ||
-                   (a >= parameters.small_overlap * own[c] &&
+                   (a >= parameters.crossing_overlap * own[c] &&
                     crosses(cylinders[c], cylinders[d], neighbours, area, parameters.small_overlap));
     }
   }

@@ -28,8 +28,8 @@
 //   each by how badly its description fits the joint: the area of the joint farther from
 //   the candidate's profiles than a section spacing or so, at `unmeasured_cost` for the
 //   whole mesh's area. Area that no cylinder describes is never free, and a joint goes to
-//   the neighbour whose profiles it continues (the outer wall of a cup to the inner
-//   wall's cylinder, not to the handle).
+//   the neighbour whose profiles it continues (a cup's rim to the cup, not to the
+//   handle). A chain never goes from one wall of a hollow part to another.
 // - A joint is also a candidate alone (paper section 7: a region no cylinder describes,
 //   a sphere, is a part): described by sections along its own longest principal axis,
 //   and priced as the simplest cylinder with their profile plus the area they leave
@@ -514,7 +514,8 @@ private:
     };
     return gap_sections_cut_by(a, b, section_spacing_,
                                [&](const Vec3& p, const Vec3& t, Dense_section<Geom_traits>& section) {
-                                 return cut_dense_section_taking<Slicer, Geom_traits>(slicer_, p, t, section, clipped);
+                                 return cut_dense_section_taking<Slicer, Geom_traits>(slicer_, p, t, section, clipped,
+                                                                                      a.section.wall);
                                });
   }
 
@@ -536,6 +537,8 @@ private:
       for (std::size_t q : pieces_by_joint_[j]) {
         const Piece& next = pieces_[q];
         if (!sorted_disjoint(next.blocks, blocks) || next.sections.size() < 2) continue;
+        // a hollow part's two walls are two surfaces, which no axis runs along both of
+        if (next.sections.front().section.wall != last.sections.front().section.wall) continue;
         Chain extended;
         extended.pieces = chain.pieces;
         extended.pieces.push_back(q);
