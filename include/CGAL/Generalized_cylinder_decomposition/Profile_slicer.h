@@ -332,9 +332,10 @@ public:
     const double distance = internal::norm(towards);
     if (!(distance > 0.)) return 0;
     thread_local std::vector<Crossed_loop> loops;
-    // the loops crossed up to the first one past the point decide it
+    // the point's own loop is crossed at its distance: the loops crossed well past it
+    // cannot be nearer, and are not walked
     enclosing_loops_along(plane, center, frame, internal::scale(towards, 1. / distance),
-                          std::numeric_limits<std::size_t>::max(), distance, loops);
+                          std::numeric_limits<std::size_t>::max(), 1.5 * distance, loops);
     std::size_t nearest = 0;
     for (std::size_t k = 1; k < loops.size(); ++k)
       if (std::abs(loops[k].distance - distance) < std::abs(loops[nearest].distance - distance)) nearest = k;
@@ -396,8 +397,8 @@ private:
 
   // The closed profiles of `plane` that enclose `center`, innermost first, as the ray from
   // `center` along `direction` (in the plane) crosses them: at most `most` of them, and
-  // none past the first one crossed beyond `far`. Hits are taken by distance, ties by face
-  // index, so that the result does not depend on the tree's order.
+  // none first crossed farther than `far`. Hits are taken by distance, ties by face index,
+  // so that the result does not depend on the tree's order.
   void enclosing_loops_along(const Plane_3& plane, const Point_3& center, const internal::Plane_frame& frame,
                              const internal::Vec3& direction, std::size_t most, double far,
                              std::vector<Crossed_loop>& loops) const
@@ -409,12 +410,12 @@ private:
     const Ray_3 ray(center, Vector_3(ray_length_ * direction[0], ray_length_ * direction[1], ray_length_ * direction[2]));
     std::vector<Hit> hits;
     tree_.all_intersections(ray, std::back_inserter(hits));
+    std::vector<Point_3> starts;
     std::vector<std::tuple<double, std::size_t, std::size_t>> order;  // distance, face index, hit
     for (std::size_t i = 0; i < hits.size(); ++i) {
       const Point_3* hit_point = boost::get<Point_3>(&hits[i].first);
-      const Point_3 start =
-          hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hits[i].first).source();
-      order.emplace_back(internal::norm(internal::sub(internal::to_array(start), c)),
+      starts.push_back(hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hits[i].first).source());
+      order.emplace_back(internal::norm(internal::sub(internal::to_array(starts.back()), c)),
                          get(face_index_, hits[i].second), i);
     }
     std::sort(order.begin(), order.end());
@@ -422,12 +423,9 @@ private:
     std::vector<std::size_t> faces_seen;
     Profile candidate;
     for (const auto& [distance, face, i] : order) {
-      if (loops.size() >= most || (!loops.empty() && loops.back().distance > far)) break;
+      if (loops.size() >= most || distance > far) break;
       if (std::binary_search(faces_seen.begin(), faces_seen.end(), face)) continue;
-      const Point_3* hit_point = boost::get<Point_3>(&hits[i].first);
-      const Point_3 start =
-          hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hits[i].first).source();
-      const std::optional<Segment> first = start_segment(walker, plane, start, hits[i].second);
+      const std::optional<Segment> first = start_segment(walker, plane, starts[i], hits[i].second);
       if (!first) continue;
       walker.walk(*first, candidate);
       for (face_descriptor f : candidate.faces) faces_seen.push_back(get(face_index_, f));
