@@ -430,8 +430,9 @@ there, and closed by a fan, so that a flat end is closed flat and a rounded one 
 at an end inside the shape, where it meets another part, its end ring is repeated there and left open: a fan
 there would lie across the other part. A part cut open by the mesh's border is an open
 strip. Each wall of a hollow part (see `Generalized_cylinder::inner_walls`) is swept as a
-part of its own, along its own axis, through its own faces, and counts in `#G`. Parts without an axis (joints, or parts the measure could not describe) are left
-out and counted.
+part of its own, along its own axis, through its own faces, and counts in `#G`. Parts
+without an axis (joints, or parts the measure could not describe) are left out and
+counted.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
         `CGAL::Parallel_if_available_tag` (the default): the parts' axes are compared on

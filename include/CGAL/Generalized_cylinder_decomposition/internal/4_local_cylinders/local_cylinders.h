@@ -13,9 +13,11 @@
 // A local cylinder is as long as the profile of its axis is wide (twice its mean radius
 // by default), so that the stage is scale-free: a thin limb gets a short one, a torso a
 // long one. Its profiles are cut by planes orthogonal to the axis, around the axis
-// points; the run of profiles that enclose their axis point, around the middle one, is
-// kept. The faces it covers are those its profiles cross and those between its first and
-// last profiles, reached from them across edges, within a tube around the axis.
+// points, on the wall its sample lies on (the outer one of a hollow part, from a sample
+// there: the paper's Figure 15); the run of profiles that enclose their axis point,
+// around the middle one, is kept. The faces it covers are those its profiles cross and
+// those between its first and last profiles, reached from them across edges, on the sheet
+// between consecutive profiles (see Cover_region).
 //
 // The stage runs in parallel over the samples when TBB is available and asked for: each
 // sample's cylinders depend on that sample alone, and are listed in sample order, so the
@@ -75,8 +77,9 @@ struct Local_cylinder
 };
 
 // The profiles of the wall `wall` along the axis through `center` with `direction`, each
-// with its faces: the contiguous run of valid ones around the middle. Profiles are cut from the middle
-// outwards, and each side stops at its first invalid one, since nothing past it is kept.
+// with its faces: the contiguous run of valid ones around the middle. Profiles are cut
+// from the middle outwards, and each side stops at its first invalid one, since nothing
+// past it is kept.
 template <class Slicer>
 std::vector<typename Slicer::Profile> profiles_along(const Slicer& slicer, const Vec3& center, const Vec3& direction,
                                                      double half_length, std::size_t count, std::size_t wall,
