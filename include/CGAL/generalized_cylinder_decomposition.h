@@ -83,8 +83,8 @@ in the input's coordinates.
        `cylindricity_threshold`, `cylindricity_measure`, `cover_solver`,
        `overlapping_cover`, `boundary_refinement`, `joint_pricing`, `joint_measurement`,
        `joint_parts`, `step_splitting`, `waist_splitting`, `inner_and_outer_walls`,
-       `generalized_cylinders`, `statistics`) to chain the others in any order; a chain of CGAL's parameters alone
-       is accepted too.
+       `generalized_cylinders`, `statistics`) to chain the others in any order; a chain of
+       CGAL's parameters alone is accepted too.
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_samples}

@@ -29,6 +29,7 @@
 #include <optional>
 #include <tuple>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -403,21 +404,18 @@ private:
                              const internal::Vec3& direction, std::size_t most, double far,
                              std::vector<Crossed_loop>& loops) const
   {
-    using Ray_3 = typename Geom_traits::Ray_3;
-    using Hit = typename AABB_tree::template Intersection_and_primitive_id<Ray_3>::Type;
     loops.clear();
     const internal::Vec3 c = internal::to_array(center);
-    const Ray_3 ray(center, Vector_3(ray_length_ * direction[0], ray_length_ * direction[1], ray_length_ * direction[2]));
-    std::vector<Hit> hits;
-    tree_.all_intersections(ray, std::back_inserter(hits));
-    std::vector<Point_3> starts;
+    // the faces crossed past `far` are never walked, so a finite `far` bounds the query
+    std::vector<std::pair<Point_3, face_descriptor>> hits;
+    const double reach = std::isfinite(far) ? far : ray_length_;
+    const Vector_3 along(reach * direction[0], reach * direction[1], reach * direction[2]);
+    if (std::isfinite(far)) crossings(typename Geom_traits::Segment_3(center, center + along), hits);
+    else crossings(typename Geom_traits::Ray_3(center, along), hits);
     std::vector<std::tuple<double, std::size_t, std::size_t>> order;  // distance, face index, hit
-    for (std::size_t i = 0; i < hits.size(); ++i) {
-      const Point_3* hit_point = boost::get<Point_3>(&hits[i].first);
-      starts.push_back(hit_point ? *hit_point : boost::get<typename Geom_traits::Segment_3>(hits[i].first).source());
-      order.emplace_back(internal::norm(internal::sub(internal::to_array(starts.back()), c)),
+    for (std::size_t i = 0; i < hits.size(); ++i)
+      order.emplace_back(internal::norm(internal::sub(internal::to_array(hits[i].first), c)),
                          get(face_index_, hits[i].second), i);
-    }
     std::sort(order.begin(), order.end());
     const Walker walker = make_walker(plane);
     std::vector<std::size_t> faces_seen;
@@ -425,13 +423,27 @@ private:
     for (const auto& [distance, face, i] : order) {
       if (loops.size() >= most || distance > far) break;
       if (std::binary_search(faces_seen.begin(), faces_seen.end(), face)) continue;
-      const std::optional<Segment> first = start_segment(walker, plane, starts[i], hits[i].second);
+      const std::optional<Segment> first = start_segment(walker, plane, hits[i].first, hits[i].second);
       if (!first) continue;
       walker.walk(*first, candidate);
       for (face_descriptor f : candidate.faces) faces_seen.push_back(get(face_index_, f));
       std::sort(faces_seen.begin(), faces_seen.end());
       if (candidate.closed && internal::winding_number(candidate, frame, c) != 0)
         loops.push_back(Crossed_loop{candidate, distance});
+    }
+  }
+
+  // Where `query` (a ray or a segment) meets the faces: a point of each face it meets (the
+  // first end of the intersection, where it is a segment), and the face.
+  template <class Query>
+  void crossings(const Query& query, std::vector<std::pair<Point_3, face_descriptor>>& out) const
+  {
+    using Hit = typename AABB_tree::template Intersection_and_primitive_id<Query>::Type;
+    std::vector<Hit> hits;
+    tree_.all_intersections(query, std::back_inserter(hits));
+    for (const Hit& hit : hits) {
+      const Point_3* point = boost::get<Point_3>(&hit.first);
+      out.emplace_back(point ? *point : boost::get<typename Geom_traits::Segment_3>(hit.first).source(), hit.second);
     }
   }
 

@@ -80,7 +80,7 @@ void describe_afresh(const Slicer& slicer, const Measure& measure, Cylinder& cyl
     axis.push_back(p);
   }
   if (axis.size() < 2) return;
-  const std::size_t wall = cylinder.sections.front().section.wall;
+  const std::size_t wall = wall_of(cylinder);
   std::vector<Dense_section<Geom_traits>> sections;
   for (const Axis_sample& sample : resample_axis(axis, spacing, 3, 512, Axis_ends::on_the_ends)) {
     Dense_section<Geom_traits> section;

@@ -37,8 +37,9 @@ namespace internal {
 
 // A + B: the sections of both in order along the axis, measured, and the faces of both
 // and of the profiles cut in the gaps, which `gaps` gives (see Merged_sections). Two
-// cylinders of different walls are not merged. A merge that costs at least `bound` is not made: it is left without its sections and faces,
-// and may be left not valid as soon as the measure knows it.
+// cylinders of different walls are not merged. A merge that costs at least `bound` is not
+// made: it is left without its sections and faces, and may be left not valid as soon as
+// the measure knows it.
 template <class Gaps, class Measure, class Cylinder>
 Cylinder merged_cylinder(Gaps& gaps, const Measure& measure, const Cylinder& a, const Cylinder& b,
                          double normalization_length, double bound = std::numeric_limits<double>::infinity())

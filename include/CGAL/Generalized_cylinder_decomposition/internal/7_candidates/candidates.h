@@ -538,7 +538,7 @@ private:
         const Piece& next = pieces_[q];
         if (!sorted_disjoint(next.blocks, blocks) || next.sections.size() < 2) continue;
         // a hollow part's two walls are two surfaces, which no axis runs along both of
-        if (next.sections.front().section.wall != last.sections.front().section.wall) continue;
+        if (wall_of(next) != wall_of(last)) continue;
         Chain extended;
         extended.pieces = chain.pieces;
         extended.pieces.push_back(q);

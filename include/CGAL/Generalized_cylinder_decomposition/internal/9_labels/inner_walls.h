@@ -35,17 +35,15 @@ std::size_t part_wall(const Part& part)
 }
 
 // The faces that the wall `wall` crosses at the planes orthogonal to the polyline `axis`
-// at its points, each counted once per plane, by the part `face_part` gives them; and in
-// `planes_cut`, how many planes the wall encloses the axis point at.
+// at its points, where it encloses the axis point, each counted once per plane, by the
+// part `face_part` gives them.
 template <class Slicer, class PointRange>
 std::map<std::size_t, std::size_t> parts_crossed_by_wall(const Slicer& slicer, const PointRange& axis,
                                                          std::size_t wall,
-                                                         const std::vector<std::size_t>& face_part,
-                                                         std::size_t& planes_cut)
+                                                         const std::vector<std::size_t>& face_part)
 {
   using Vector_3 = typename Slicer::Vector_3;
   std::map<std::size_t, std::size_t> crossed;
-  planes_cut = 0;
   typename Slicer::Profile profile;
   for (std::size_t i = 0; i < axis.size(); ++i) {
     const Vec3 before = to_array(axis[i == 0 ? 0 : i - 1]), after = to_array(axis[i + 1 == axis.size() ? i : i + 1]);
@@ -54,7 +52,6 @@ std::map<std::size_t, std::size_t> parts_crossed_by_wall(const Slicer& slicer, c
     bool encloses = false;
     const typename Slicer::Plane_3 plane(axis[i], Vector_3(tangent[0], tangent[1], tangent[2]));
     if (!slicer.profile_of_wall(plane, axis[i], wall, profile, &encloses) || !encloses) continue;
-    ++planes_cut;
     for (auto f : profile.faces) ++crossed[face_part[get(slicer.face_index_map(), f)]];
   }
   return crossed;
@@ -72,9 +69,7 @@ std::vector<std::size_t> outer_wall_parts(const Slicer& slicer, const std::vecto
   for (std::size_t p = 0; p < parts.size(); ++p) {
     const std::size_t wall = part_wall(parts[p]);
     if (wall == 0) continue;
-    std::size_t planes = 0;
-    const std::map<std::size_t, std::size_t> crossed =
-        parts_crossed_by_wall(slicer, parts[p].axis, wall - 1, face_part, planes);
+    const std::map<std::size_t, std::size_t> crossed = parts_crossed_by_wall(slicer, parts[p].axis, wall - 1, face_part);
     std::size_t total = 0, most = 0, inner = p;
     for (const auto& [q, count] : crossed) {
       total += count;
