@@ -293,6 +293,41 @@ TEST(Decomposition, ExactCoverAndRefinedBoundariesDoAtLeastAsWellAsTheirBaseline
 #endif
 }
 
+// A flat strip 30 by 4 in the plane z = 0, a triangle mesh of unit squares, with what the
+// boundary refinement reads of its faces.
+struct Strip
+{
+  Mesh mesh;
+  decltype(get(CGAL::face_index, std::declval<Mesh&>())) face_index;
+  std::vector<face_descriptor> face_list;
+  std::vector<double> area;
+  std::vector<GI::Vec3> centroid;
+
+  Strip()
+  {
+    CGAL::make_grid(30, 4, mesh, [](std::size_t i, std::size_t j) { return Kernel::Point_3(double(i), double(j), 0.); },
+                    true);
+    face_index = get(CGAL::face_index, mesh);
+    face_list.resize(num_faces(mesh));
+    for (face_descriptor f : faces(mesh)) face_list[get(face_index, f)] = f;
+    for (face_descriptor f : face_list) {
+      const auto p = GI::face_points(f, mesh, get(CGAL::vertex_point, mesh));
+      area.push_back(GI::triangle_area(p));
+      centroid.push_back(GI::triangle_centroid(p));
+    }
+  }
+
+  // `face_part` refined between `parts`
+  void refine(std::vector<std::size_t>& face_part, const std::vector<GI::Part_profiles>& parts,
+              const GI::Boundary_refinement_parameters& parameters) const
+  {
+    const auto neighbours = GI::face_neighbours(mesh, face_index);
+    GI::Boundary_refinement<Mesh, decltype(get(CGAL::vertex_point, mesh)), decltype(face_index)>(
+        mesh, get(CGAL::vertex_point, mesh), face_index, face_list, neighbours, area, centroid, parameters)
+        .refine(face_part, parts);
+  }
+};
+
 // A strip of three parts along x (true boundaries at x = 10 and 20), each described by
 // profiles across the strip at every unit of its own third, starts with both boundaries
 // three units inside the middle part: the middle part must grow to both of its ends. Only
@@ -300,19 +335,8 @@ TEST(Decomposition, ExactCoverAndRefinedBoundariesDoAtLeastAsWellAsTheirBaseline
 // the first label only).
 TEST(Boundary_refinement, EveryPartGrowsToWhereItDescribesTheSurface)
 {
-  Mesh strip;
-  CGAL::make_grid(30, 4, strip, [](std::size_t i, std::size_t j) { return Kernel::Point_3(double(i), double(j), 0.); },
-                  true);
-  const auto face_index = get(CGAL::face_index, strip);
-  std::vector<face_descriptor> face_list(num_faces(strip));
-  for (face_descriptor f : faces(strip)) face_list[get(face_index, f)] = f;
-  std::vector<double> area;
-  std::vector<GI::Vec3> centroid;
-  for (face_descriptor f : face_list) {
-    const auto p = GI::face_points(f, strip, get(CGAL::vertex_point, strip));
-    area.push_back(GI::triangle_area(p));
-    centroid.push_back(GI::scale(GI::add(GI::add(p[0], p[1]), p[2]), 1. / 3.));
-  }
+  const Strip strip;
+  const auto& centroid = strip.centroid;
   std::vector<GI::Part_profiles> parts(3);
   for (std::size_t k = 0; k < 3; ++k) {
     parts[k].spacing = 1.;
@@ -328,15 +352,53 @@ TEST(Boundary_refinement, EveryPartGrowsToWhereItDescribesTheSurface)
   for (const GI::Vec3& c : centroid) face_part.push_back(c[0] < 13. ? 0 : (c[0] < 17. ? 1 : 2));
   GI::Boundary_refinement_parameters parameters;
   parameters.rings = 8;
-  const auto neighbours = GI::face_neighbours(strip, face_index);
-  GI::Boundary_refinement<Mesh, decltype(get(CGAL::vertex_point, strip)), decltype(face_index)>(
-      strip, get(CGAL::vertex_point, strip), face_index, face_list, neighbours, area, centroid, parameters)
-      .refine(face_part, parts);
-  for (std::size_t f = 0; f < face_list.size(); ++f) {
+  strip.refine(face_part, parts, parameters);
+  for (std::size_t f = 0; f < centroid.size(); ++f) {
     const double x = centroid[f][0];
     // within a unit and a half of a true boundary both parts describe a face
     const std::size_t expected = x < 8.5 ? 0 : (x > 11.5 && x < 18.5 ? 1 : (x > 21.5 ? 2 : face_part[f]));
     EXPECT_EQ(face_part[f], expected) << "face at x = " << x;
+  }
+}
+
+// A flat strip that two parts describe about alike by distance: a part along x (profiles
+// across the strip at every unit, as in the test above), and one whose axis stands across
+// the strip, whose single profile lies flat on it, through every face (as the last profile
+// of a peg runs onto the plate it stands on), so that by distance alone it is the better. The faces near the boundary, whose normals run along the standing
+// part's axis, must go to the part along x; with the alignment weight at 0, they stay.
+TEST(Boundary_refinement, AFaceAcrossAPartsAxisGoesToThePartItRunsAlong)
+{
+  const Strip strip;
+  const auto& centroid = strip.centroid;
+  std::vector<GI::Part_profiles> parts(2);
+  parts[0].spacing = 1.;
+  parts[0].begin.push_back(0);
+  parts[0].axis_points.push_back({15., 2., 0.});
+  parts[0].directions.push_back({0., 0., 1.});
+  parts[0].points = centroid;
+  parts[0].begin.push_back(parts[0].points.size());
+  parts[1].spacing = 1.;
+  for (double x = 0.5; x < 30.; x += 1.) {
+    parts[1].begin.push_back(parts[1].points.size());
+    parts[1].axis_points.push_back({x, 2., 0.});
+    parts[1].directions.push_back({1., 0., 0.});
+    for (double y = 0.; y <= 4.; y += 0.25) parts[1].points.push_back({x, y, 0.});
+  }
+  parts[1].begin.push_back(parts[1].points.size());
+  const auto refined = [&](double alignment_weight) {
+    std::vector<std::size_t> face_part;
+    for (const GI::Vec3& c : centroid) face_part.push_back(c[0] < 15. ? 0 : 1);
+    GI::Boundary_refinement_parameters parameters;
+    parameters.alignment_weight = alignment_weight;
+    strip.refine(face_part, parts, parameters);
+    return face_part;
+  };
+  const std::vector<std::size_t> with = refined(GI::Boundary_refinement_parameters().alignment_weight);
+  const std::vector<std::size_t> without = refined(0.);
+  for (std::size_t f = 0; f < centroid.size(); ++f) {
+    if (!(centroid[f][0] > 14. && centroid[f][0] < 15.)) continue;
+    EXPECT_EQ(with[f], 1u) << "face at x = " << centroid[f][0];
+    EXPECT_EQ(without[f], 0u) << "face at x = " << centroid[f][0];
   }
 }
 
@@ -528,7 +590,10 @@ TEST(Decomposition, ABodyNoCylinderDescribesIsAPartOfItsOwn)
   EXPECT_EQ(joint_parts(parts), 1);
   EXPECT_LT(parts_error, 0.08);
   EXPECT_EQ(joint_parts(absorbed), 0);
-  EXPECT_GT(absorbed_error, 0.12);
+  // the body goes to one of the limbs: a part fewer, and the body's faces in it (the
+  // graph cut gives some of them back to the other limbs: 0.1164 at the band of 12 rings)
+  EXPECT_EQ(absorbed.parts, 4u);
+  EXPECT_GT(absorbed_error, parts_error + 0.1);
 }
 
 // A cup with a thick wall (0.12 of its 0.2 radius): a plane across its body cuts an inner

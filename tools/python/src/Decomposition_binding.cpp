@@ -132,6 +132,15 @@ py::list control_profiles_of(const Cylinder& gc)
   return profiles;
 }
 
+// The parts of `parts` as Python objects that refer into them and keep `owner`, whose
+// vector it is, alive: reading a part copies none of its arrays.
+py::list references_into(const std::vector<Cylinder>& parts, const py::object& owner)
+{
+  py::list list;
+  for (const Cylinder& gc : parts) list.append(py::cast(&gc, py::return_value_policy::reference_internal, owner));
+  return list;
+}
+
 void add_part_class(py::module_& module)
 {
   py::class_<Cylinder>(module, "Part",
@@ -161,12 +170,7 @@ void add_part_class(py::module_& module)
                     "the cylinders chained through joints into this part")
       .def_property_readonly(
           "inner_walls",
-          [](const py::object& self) {
-            py::list walls;
-            for (const Cylinder& wall : self.cast<const Cylinder&>().inner_walls)
-              walls.append(py::cast(&wall, py::return_value_policy::reference_internal, self));
-            return walls;
-          },
+          [](const py::object& self) { return references_into(self.cast<const Cylinder&>().inner_walls, self); },
           "for a hollow part, described along its outer wall, the parts describing the walls inside it")
       .def("__repr__", [](const Cylinder& gc) {
         return "<cgal_gcd.Part " + std::to_string(gc.part) + ": " + std::to_string(gc.faces.size()) +
@@ -181,12 +185,7 @@ void add_decomposition_class(py::module_& module)
       .def_readonly("statistics", &Decomposition_result::statistics, "the counts and seconds of the run")
       .def_property_readonly(
           "parts",
-          [](const py::object& self) {
-            py::list parts;
-            for (const Cylinder& gc : self.cast<const Decomposition_result&>().parts)
-              parts.append(py::cast(&gc, py::return_value_policy::reference_internal, self));
-            return parts;
-          },
+          [](const py::object& self) { return references_into(self.cast<const Decomposition_result&>().parts, self); },
           "the parts, in label order")
       .def("__len__", [](const Decomposition_result& r) { return r.parts.size(); })
       .def("__repr__", [](const Decomposition_result& r) {

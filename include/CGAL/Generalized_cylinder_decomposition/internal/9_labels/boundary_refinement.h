@@ -15,10 +15,15 @@
 // - Data term: how badly each part describes a face: the face is taken to the plane of
 //   the part's nearest dense profile (along the axis), where its distance to that profile
 //   is the error of the swept surface, plus how much farther than half a section spacing
-//   it had to travel (beyond the ends of the part, or across a gap between its profiles);
-//   in units of the part's own section spacing, capped (a face that far is not described
-//   by it), times the face's area. A part the measure could not describe costs the cap
-//   everywhere.
+//   it had to travel (beyond the ends of the part, or across a gap between its profiles),
+//   plus how squarely the face looks along the part's axis: a swept surface runs along
+//   its axis, so its normals are across it, and a face whose normal runs along the axis
+//   lies parallel to the profiles' planes, not on the surface swept through them. That
+//   face is the top of a handle where it leaves a cup's wall, the plate around a peg, the
+//   shoulder beside an arm: it is on the profiles of the part it is attached to only
+//   because their planes cut through it. All in units of the part's own section spacing,
+//   capped (a face that far is not described by it), times the face's area. A part the
+//   measure could not describe costs the cap everywhere.
 // - Smoothness term: the length of the edges cut, each weighted down where the edge is a
 //   concave crease, so that the cut moves to where the surface folds inwards.
 // - Only the faces within `rings` rings of a boundary may change part, and only to a part
@@ -27,22 +32,33 @@
 //   the labels: the energy is a sum over the pieces, and an alpha expansion costs a
 //   max-flow per label over the whole graph it is given.
 //
-// The max-flow is Boost's Boykov-Kolmogorov on a compressed sparse row graph. Not CGAL
-// 5.5's Alpha_expansion_MaxFlow_tag: its graph keeps the flow of the previous expansion
-// move (MaxFlow::Graph::clear does not reset it), so every move after the first is
-// rejected as no better, and only the first label ever grows. Not Boost's adjacency-list
-// variant: GCC 12 reports maybe-uninitialized values inside Boost's headers with it. The
-// compressed-sparse-row variant finds each reverse edge by scanning its source's out
-// edges, the terminals' among them, which costs the square of the nodes: another reason
-// to cut the pieces of the band apart (on the 190 PSB models the refinement is 0.9% of
-// the time, at most 9% of a model's).
+// The max-flow is Boost's Boykov-Kolmogorov on an adjacency list, CGAL's default. Not
+// CGAL 5.5's Alpha_expansion_MaxFlow_tag: its graph keeps the flow of the previous
+// expansion move (MaxFlow::Graph::clear does not reset it), so every move after the first
+// is rejected as no better, and only the first label ever grows. Not the compressed
+// sparse row variant: it finds each reverse edge by scanning its source's out edges, the
+// terminals' among them, which costs the square of the nodes (five times the time of the
+// adjacency list on PSB model 361, with a band of 8 rings, for the same labels).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Union_find.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
+// GCC 12 reports maybe-uninitialized values inside the Boykov-Kolmogorov max-flow of
+// Boost's adjacency lists, which CGAL's default alpha expansion runs on: the edge
+// descriptors it flags are written before they are read.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <CGAL/boost/graph/alpha_expansion_graphcut.h>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <boost/graph/detail/adj_list_edge_iterator.hpp>
+#include <boost/property_map/property_map.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <CGAL/boost/graph/iterator.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -64,7 +80,7 @@ struct Boundary_refinement_parameters
   /// parts are still cut at their steps and waists, as far as those are asked for
   bool graph_cut = true;
   /// the faces within this many rings of a part boundary may change part
-  std::size_t rings = 3;
+  std::size_t rings = 12;
   /// the weight of the cut length (in mean edge lengths) against the data term (in mean
   /// face areas times section spacings)
   double smoothness = 1.;
@@ -73,6 +89,10 @@ struct Boundary_refinement_parameters
   /// the most a face costs, in section spacings: a face that far from a part's profiles is
   /// not described by it
   double distance_cap = 2.;
+  /// what a face costs in a part, in section spacings, for the cosine of the angle between
+  /// its normal and the part's axis (see the data term): at this weight, a face turned
+  /// 30 degrees from the part's swept surface costs the cap
+  double alignment_weight = 4.;
 };
 
 // What the data term needs of a part: its dense profiles, each with its axis point and
@@ -119,16 +139,16 @@ public:
                       const std::vector<Vec3>& centroid, const Boundary_refinement_parameters& parameters)
     : tm_(tm), vpm_(vpm), face_index_(face_index), face_list_(face_list), neighbours_(neighbours), area_(area),
       centroid_(centroid), parameters_(parameters), mean_area_(mean_of(area)), mean_edge_length_(edge_length_mean())
-  {}
+  {
+    for (auto f : face_list_) normal_.push_back(triangle_normal(face_points(f, tm_, vpm_)));
+  }
 
   // Moves the boundaries of `face_part` (a part per face index, ids 0 .. parts.size() - 1).
   void refine(std::vector<std::size_t>& face_part, const std::vector<Part_profiles>& parts) const
   {
     if (parts.size() < 2) return;
     const std::vector<std::size_t> depth = ring_depths(face_part);
-    std::vector<std::vector<std::size_t>> labels(face_part.size());  // none: not in the band
-    for (std::size_t f = 0; f < face_part.size(); ++f)
-      if (depth[f] <= parameters_.rings + 1) labels[f] = nearby_parts(f, face_part);
+    const std::vector<std::vector<std::size_t>> labels = nearby_parts(face_part, depth);  // none: off the band
     // each piece reads and writes the parts of its own faces only
     for (const std::vector<std::size_t>& component : band_components(labels, depth))
       refine_component(component, labels, depth, parts, face_part);
@@ -189,7 +209,7 @@ private:
     for (std::size_t f : component) add_links(graph, f, node_of, labels, depth);
     CGAL::alpha_expansion_graphcut(graph, get(&Link::cost, graph), get(&Node::costs, graph), get(&Node::label, graph),
                                    CGAL::parameters::vertex_index_map(get(boost::vertex_index, graph))
-                                       .implementation_tag(CGAL::Alpha_expansion_boost_compressed_sparse_row_tag()));
+                                       .implementation_tag(CGAL::Alpha_expansion_boost_adjacency_list_tag()));
     for (std::size_t f : component) face_part[f] = local_parts[graph[node_of.at(f)].label];
   }
 
@@ -217,22 +237,37 @@ private:
     return depth;
   }
 
-  // the parts found within `rings + 1` rings of face `f`
-  std::vector<std::size_t> nearby_parts(std::size_t f, const std::vector<std::size_t>& face_part) const
+  // the parts found within `rings + 1` rings of each face of the band (sorted; none off
+  // the band): a breadth-first search from the faces of each part near a boundary, which
+  // reaches every face of the band that the part may take
+  std::vector<std::vector<std::size_t>> nearby_parts(const std::vector<std::size_t>& face_part,
+                                                     const std::vector<std::size_t>& depth) const
   {
-    std::vector<std::size_t> seen{f}, frontier{f}, labels{face_part[f]};
-    for (std::size_t ring = 0; ring <= parameters_.rings; ++ring) {
-      std::vector<std::size_t> next;
-      for (std::size_t a : frontier)
-        for (std::size_t g : neighbours_[a])
-          if (std::find(seen.begin(), seen.end(), g) == seen.end()) {
-            seen.push_back(g);
-            next.push_back(g);
-            labels.push_back(face_part[g]);
-          }
-      frontier = std::move(next);
+    const std::size_t band = parameters_.rings + 1;
+    std::vector<std::vector<std::size_t>> labels(face_part.size()), sources;
+    for (std::size_t f = 0; f < face_part.size(); ++f) {
+      if (depth[f] > band) continue;
+      if (face_part[f] >= sources.size()) sources.resize(face_part[f] + 1);
+      sources[face_part[f]].push_back(f);
     }
-    sort_unique(labels);
+    std::vector<std::size_t> reached_by(face_part.size(), std::size_t(-1));
+    for (std::size_t part = 0; part < sources.size(); ++part) {
+      std::vector<std::size_t> reached = sources[part], frontier = sources[part];
+      for (std::size_t f : frontier) reached_by[f] = part;
+      for (std::size_t ring = 0; ring < band && !frontier.empty(); ++ring) {
+        std::vector<std::size_t> next;
+        for (std::size_t a : frontier)
+          for (std::size_t g : neighbours_[a])
+            if (reached_by[g] != part) {
+              reached_by[g] = part;
+              next.push_back(g);
+            }
+        reached.insert(reached.end(), next.begin(), next.end());
+        frontier = std::move(next);
+      }
+      for (std::size_t f : reached)
+        if (depth[f] <= band) labels[f].push_back(part);
+    }
     return labels;
   }
 
@@ -252,7 +287,8 @@ private:
     }
     const double travel = std::max(0., std::abs(along) - 0.5 * part.spacing);
     const double distance = (std::sqrt(nearest) + travel) / part.spacing;
-    return std::min(distance, parameters_.distance_cap);
+    const double alignment = parameters_.alignment_weight * std::abs(dot(normal_[f], part.directions[k]));
+    return std::min(distance + alignment, parameters_.distance_cap);
   }
 
   // what face `f` costs in `part` (in the ring around the band, only its own part is
@@ -319,7 +355,8 @@ private:
   const std::vector<std::vector<std::size_t>>& neighbours_;
   const std::vector<double>& area_;
   const std::vector<Vec3>& centroid_;
-  Boundary_refinement_parameters parameters_;
+  std::vector<Vec3> normal_;  // unit, per face index; 0 for a degenerate face
+  const Boundary_refinement_parameters& parameters_;
   double mean_area_;
   double mean_edge_length_;
 };
