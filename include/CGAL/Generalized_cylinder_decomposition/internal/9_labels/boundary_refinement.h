@@ -356,7 +356,7 @@ private:
   const std::vector<double>& area_;
   const std::vector<Vec3>& centroid_;
   std::vector<Vec3> normal_;  // unit, per face index; 0 for a degenerate face
-  const Boundary_refinement_parameters& parameters_;
+  Boundary_refinement_parameters parameters_;
   double mean_area_;
   double mean_edge_length_;
 };
