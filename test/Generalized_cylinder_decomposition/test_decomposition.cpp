@@ -301,7 +301,7 @@ struct Strip
   decltype(get(CGAL::face_index, std::declval<Mesh&>())) face_index;
   std::vector<face_descriptor> face_list;
   std::vector<double> area;
-  std::vector<GI::Vec3> centroid;
+  std::vector<GI::Vec3> centroid, normal;
 
   Strip()
   {
@@ -314,6 +314,7 @@ struct Strip
       const auto p = GI::face_points(f, mesh, get(CGAL::vertex_point, mesh));
       area.push_back(GI::triangle_area(p));
       centroid.push_back(GI::triangle_centroid(p));
+      normal.push_back(GI::triangle_normal(p));
     }
   }
 
@@ -323,7 +324,7 @@ struct Strip
   {
     const auto neighbours = GI::face_neighbours(mesh, face_index);
     GI::Boundary_refinement<Mesh, decltype(get(CGAL::vertex_point, mesh)), decltype(face_index)>(
-        mesh, get(CGAL::vertex_point, mesh), face_index, face_list, neighbours, area, centroid, parameters)
+        mesh, get(CGAL::vertex_point, mesh), face_index, face_list, neighbours, area, centroid, normal, parameters)
         .refine(face_part, parts);
   }
 };
@@ -364,8 +365,9 @@ TEST(Boundary_refinement, EveryPartGrowsToWhereItDescribesTheSurface)
 // A flat strip that two parts describe about alike by distance: a part along x (profiles
 // across the strip at every unit, as in the test above), and one whose axis stands across
 // the strip, whose single profile lies flat on it, through every face (as the last profile
-// of a peg runs onto the plate it stands on), so that by distance alone it is the better. The faces near the boundary, whose normals run along the standing
-// part's axis, must go to the part along x; with the alignment weight at 0, they stay.
+// of a peg runs onto the plate it stands on), so that by distance alone it is the better.
+// The faces near the boundary, whose normals run along the standing part's axis, must go
+// to the part along x; with the alignment weight at 0, they stay.
 TEST(Boundary_refinement, AFaceAcrossAPartsAxisGoesToThePartItRunsAlong)
 {
   const Strip strip;

@@ -802,7 +802,8 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
     if (splits) split_at_steps_and_waists(pieces, profiles, refined);
     if (parameters_.boundaries.graph_cut)
       internal::Boundary_refinement<TriangleMesh, Vertex_point_map, typename Slicer::Face_index_map>(
-          tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_, parameters_.boundaries)
+          tm_, vpm_, slicer_.face_index_map(), face_list_, neighbours_, area_, centroid_,
+          internal::face_normals(slicer_), parameters_.boundaries)
           .refine(refined, profiles);
     statistics_.boundary_seconds = clock_.lap();
   });

@@ -50,8 +50,8 @@ public:
 
   // the sections between `a` and `b`, of the wall of `a`, as gap_sections() cuts them:
   // either kept ones, which are never changed nor erased, or `scratch` (given empty) when
-  // the gap has none or is not kept. Kept sections are given by reference, not copied: a trial only reads
-  // them, and only a merge that is made copies them (see Merged_sections).
+  // the gap has none or is not kept. Kept sections are given by reference, not copied: a
+  // trial only reads them, and only a merge that is made copies them (see Merged_sections).
   const Sections& operator()(const Dense_section<GeomTraits>& a, const Dense_section<GeomTraits>& b,
                              Sections& scratch)
   {

@@ -136,12 +136,12 @@ public:
   Boundary_refinement(const TriangleMesh& tm, const VertexPointMap& vpm, const FaceIndexMap& face_index,
                       const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_list,
                       const std::vector<std::vector<std::size_t>>& neighbours, const std::vector<double>& area,
-                      const std::vector<Vec3>& centroid, const Boundary_refinement_parameters& parameters)
+                      const std::vector<Vec3>& centroid, const std::vector<Vec3>& normal,
+                      const Boundary_refinement_parameters& parameters)
     : tm_(tm), vpm_(vpm), face_index_(face_index), face_list_(face_list), neighbours_(neighbours), area_(area),
-      centroid_(centroid), parameters_(parameters), mean_area_(mean_of(area)), mean_edge_length_(edge_length_mean())
-  {
-    for (auto f : face_list_) normal_.push_back(triangle_normal(face_points(f, tm_, vpm_)));
-  }
+      centroid_(centroid), normal_(normal), parameters_(parameters), mean_area_(mean_of(area)),
+      mean_edge_length_(edge_length_mean())
+  {}
 
   // Moves the boundaries of `face_part` (a part per face index, ids 0 .. parts.size() - 1).
   void refine(std::vector<std::size_t>& face_part, const std::vector<Part_profiles>& parts) const
@@ -355,7 +355,7 @@ private:
   const std::vector<std::vector<std::size_t>>& neighbours_;
   const std::vector<double>& area_;
   const std::vector<Vec3>& centroid_;
-  std::vector<Vec3> normal_;  // unit, per face index; 0 for a degenerate face
+  const std::vector<Vec3>& normal_;  // unit, per face index; 0 for a degenerate face
   Boundary_refinement_parameters parameters_;
   double mean_area_;
   double mean_edge_length_;
