@@ -27,10 +27,14 @@
 // - Smoothness term: the length of the edges cut, each weighted down where the edge is a
 //   concave crease, so that the cut moves to where the surface folds inwards.
 // - Only the faces within `rings` rings of a boundary may change part, and only to a part
-//   found within `rings + 1` rings of them; the ring around them holds its parts. The
-//   band falls into pieces that no edge joins, each cut on its own with its own parts as
-//   the labels: the energy is a sum over the pieces, and an alpha expansion costs a
-//   max-flow per label over the whole graph it is given.
+//   found within `rings + 1` rings of them; the ring around them holds its parts.
+// - The alpha expansion runs its moves one part at a time, each over the part's region:
+//   the faces that may take that part and another. CGAL's alpha_expansion_graphcut
+//   would build each move's max-flow over the whole band, where each face may take two
+//   or three of the twenty parts a human's band holds; here a move is CGAL's alpha
+//   expansion on two labels (keep the face's part, or take the moving one) over the
+//   region alone, the faces around it held in their parts, which is the same move. A
+//   part moves again when a face in or beside its region changed part, until none does.
 //
 // The max-flow is Boost's Boykov-Kolmogorov on an adjacency list, CGAL's default. Not
 // CGAL 5.5's Alpha_expansion_MaxFlow_tag: its graph keeps the flow of the previous
@@ -41,7 +45,6 @@
 // adjacency list on PSB model 361, with a band of 8 rings, for the same labels).
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/mesh_faces.h>
-#include <CGAL/Generalized_cylinder_decomposition/internal/0_common/Union_find.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/sorted_sets.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
@@ -81,6 +84,9 @@ struct Boundary_refinement_parameters
   bool graph_cut = true;
   /// the faces within this many rings of a part boundary may change part
   std::size_t rings = 12;
+  /// the most passes of expansion moves over the parts: after the first, a part moves
+  /// only if a face in or beside its region changed part
+  std::size_t passes = 8;
   /// the weight of the cut length (in mean edge lengths) against the data term (in mean
   /// face areas times section spacings)
   double smoothness = 1.;
@@ -130,7 +136,6 @@ class Boundary_refinement
   struct Node { std::vector<double> costs; std::size_t label = 0; };
   struct Link { double cost = 0.; };
   using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, Node, Link>;
-  static constexpr double fixed_cost = 1e12;
 
 public:
   Boundary_refinement(const TriangleMesh& tm, const VertexPointMap& vpm, const FaceIndexMap& face_index,
@@ -147,70 +152,83 @@ public:
   void refine(std::vector<std::size_t>& face_part, const std::vector<Part_profiles>& parts) const
   {
     if (parts.size() < 2) return;
-    const std::vector<std::size_t> depth = ring_depths(face_part);
-    const std::vector<std::vector<std::size_t>> labels = nearby_parts(face_part, depth);  // none: off the band
-    // each piece reads and writes the parts of its own faces only
-    for (const std::vector<std::size_t>& component : band_components(labels, depth))
-      refine_component(component, labels, depth, parts, face_part);
+    const std::vector<std::size_t> initial = face_part;
+    const std::vector<std::size_t> depth = ring_depths(initial);
+    const std::vector<std::vector<std::size_t>> labels = nearby_parts(initial, depth);  // none: off the band
+    const std::vector<std::vector<std::size_t>> regions = part_regions(labels, depth, parts.size());
+    const std::vector<std::vector<std::size_t>> touching = regions_touching(regions);
+    std::vector<bool> pending(parts.size());
+    for (std::size_t part = 0; part < parts.size(); ++part) pending[part] = !regions[part].empty();
+    for (std::size_t pass = 0; pass < parameters_.passes; ++pass) {
+      bool moved = false;
+      for (std::size_t part = 0; part < parts.size(); ++part) {
+        if (!pending[part]) continue;
+        pending[part] = false;
+        moved = true;
+        for (std::size_t f : expand_part(part, regions[part], initial, parts, face_part))
+          for (std::size_t other : touching[f])
+            if (other != part) pending[other] = true;
+      }
+      if (!moved) break;
+    }
   }
 
 private:
-  // whether faces f and g, next to each other, are linked in the graph: both in the band,
-  // not both in the ring around it
-  bool linked(std::size_t f, std::size_t g, const std::vector<std::vector<std::size_t>>& labels,
-              const std::vector<std::size_t>& depth) const
+  // per part, the faces of the band that may take it and at least one other part: the
+  // faces an expansion move of that part's label may change
+  std::vector<std::vector<std::size_t>> part_regions(const std::vector<std::vector<std::size_t>>& labels,
+                                                     const std::vector<std::size_t>& depth,
+                                                     std::size_t part_count) const
   {
-    return !labels[f].empty() && !labels[g].empty() && (depth[f] <= parameters_.rings || depth[g] <= parameters_.rings);
-  }
-
-  // the faces of the band, in pieces that no link joins
-  std::vector<std::vector<std::size_t>> band_components(const std::vector<std::vector<std::size_t>>& labels,
-                                                        const std::vector<std::size_t>& depth) const
-  {
-    Union_find pieces(labels.size());
+    std::vector<std::vector<std::size_t>> regions(part_count);
     for (std::size_t f = 0; f < labels.size(); ++f)
-      for (std::size_t g : neighbours_[f])
-        if (linked(f, g, labels, depth)) pieces.unite(f, g);
-    std::vector<std::vector<std::size_t>> components;
-    std::vector<std::size_t> component_of(labels.size(), std::size_t(-1));
-    for (std::size_t f = 0; f < labels.size(); ++f) {
-      if (labels[f].empty()) continue;
-      std::size_t& c = component_of[pieces.find(f)];
-      if (c == std::size_t(-1)) {
-        c = components.size();
-        components.emplace_back();
-      }
-      components[c].push_back(f);
-    }
-    return components;
+      if (depth[f] <= parameters_.rings && labels[f].size() > 1)
+        for (std::size_t part : labels[f]) regions[part].push_back(f);
+    return regions;
   }
 
-  // the alpha expansion over one piece of the band, its parts numbered locally
-  void refine_component(const std::vector<std::size_t>& component, const std::vector<std::vector<std::size_t>>& labels,
-                        const std::vector<std::size_t>& depth, const std::vector<Part_profiles>& parts,
-                        std::vector<std::size_t>& face_part) const
+  // per face, the parts whose region holds or borders it: the parts whose expansion move
+  // depends on the face's part
+  std::vector<std::vector<std::size_t>> regions_touching(const std::vector<std::vector<std::size_t>>& regions) const
   {
-    std::vector<std::size_t> local_parts;
-    for (std::size_t f : component) local_parts.insert(local_parts.end(), labels[f].begin(), labels[f].end());
-    sort_unique(local_parts);
-    if (local_parts.size() < 2) return;
-    const auto local = [&](std::size_t part) {
-      return std::size_t(std::lower_bound(local_parts.begin(), local_parts.end(), part) - local_parts.begin());
-    };
+    std::vector<std::vector<std::size_t>> touching(neighbours_.size());
+    for (std::size_t part = 0; part < regions.size(); ++part)
+      for (std::size_t f : regions[part]) {
+        touching[f].push_back(part);
+        for (std::size_t g : neighbours_[f]) touching[g].push_back(part);
+      }
+    for (std::vector<std::size_t>& parts : touching) sort_unique(parts);
+    return touching;
+  }
+
+  // The expansion move of `part` over its region: each face of the region in another
+  // part keeps it or takes `part`, whichever costs less over the region, the faces around
+  // it held in their parts. That choice of two is CGAL's alpha expansion on two labels
+  // (0 keeps, 1 takes the part), which solves it exactly; the faces that took it.
+  std::vector<std::size_t> expand_part(std::size_t part, const std::vector<std::size_t>& region,
+                                       const std::vector<std::size_t>& initial, const std::vector<Part_profiles>& parts,
+                                       std::vector<std::size_t>& face_part) const
+  {
     Graph graph;
     std::unordered_map<std::size_t, std::size_t> node_of;
-    for (std::size_t f : component) {
+    for (std::size_t f : region) {
+      if (face_part[f] == part) continue;
       Node node;
-      node.label = local(face_part[f]);
-      node.costs.assign(local_parts.size(), fixed_cost);
-      for (std::size_t l : labels[f]) node.costs[local(l)] = label_cost(f, l, face_part, depth, parts);
+      node.costs = {label_cost(f, face_part[f], initial, parts), label_cost(f, part, initial, parts)};
       node_of.emplace(f, add_vertex(node, graph));
     }
-    for (std::size_t f : component) add_links(graph, f, node_of, labels, depth);
+    if (node_of.empty()) return {};
+    // in the region's order, so that the graph is the same in every run
+    for (std::size_t f : region)
+      if (face_part[f] != part) add_links(graph, f, node_of.at(f), node_of, part, face_part);
     CGAL::alpha_expansion_graphcut(graph, get(&Link::cost, graph), get(&Node::costs, graph), get(&Node::label, graph),
                                    CGAL::parameters::vertex_index_map(get(boost::vertex_index, graph))
                                        .implementation_tag(CGAL::Alpha_expansion_boost_adjacency_list_tag()));
-    for (std::size_t f : component) face_part[f] = local_parts[graph[node_of.at(f)].label];
+    std::vector<std::size_t> changed;
+    for (std::size_t f : region)
+      if (face_part[f] != part && graph[node_of.at(f)].label == 1) changed.push_back(f);
+    for (std::size_t f : changed) face_part[f] = part;
+    return changed;
   }
 
   // the number of rings from each face to the nearest face of another part (0 on a
@@ -291,29 +309,44 @@ private:
     return std::min(distance + alignment, parameters_.distance_cap);
   }
 
-  // what face `f` costs in `part` (in the ring around the band, only its own part is
-  // allowed)
-  double label_cost(std::size_t f, std::size_t part, const std::vector<std::size_t>& face_part,
-                    const std::vector<std::size_t>& depth, const std::vector<Part_profiles>& parts) const
+  // what face `f` of the band, whose part was `initial[f]` before the cut, costs in `part`
+  double label_cost(std::size_t f, std::size_t part, const std::vector<std::size_t>& initial,
+                    const std::vector<Part_profiles>& parts) const
   {
-    if (depth[f] > parameters_.rings) return part == face_part[f] ? 0. : fixed_cost;
     // a face that two parts describe alike stays where it is, whichever way the max-flow
     // solver breaks the tie
-    const double change = part == face_part[f] ? 0. : 0.01 * parameters_.distance_cap;
+    const double change = part == initial[f] ? 0. : 0.01 * parameters_.distance_cap;
     return area_[f] / mean_area_ * (description_cost(f, parts[part]) + change);
   }
 
-  void add_links(Graph& graph, std::size_t f, const std::unordered_map<std::size_t, std::size_t>& node_of,
-                 const std::vector<std::vector<std::size_t>>& labels, const std::vector<std::size_t>& depth) const
+  // The links of face `f` (node `node`) in the expansion move of `part`, as costs of the
+  // move's two labels. An edge to a face held in its part costs its weight w on the side
+  // that differs from that part. An edge between two faces of the move whose parts differ
+  // costs w unless both take `part`: half of w on each face that keeps its part, and half
+  // of w between them when one takes it and the other does not. An edge between faces of
+  // the same part is the usual w when they end in different parts.
+  void add_links(Graph& graph, std::size_t f, std::size_t node,
+                 const std::unordered_map<std::size_t, std::size_t>& node_of, std::size_t part,
+                 const std::vector<std::size_t>& face_part) const
   {
+    std::vector<double>& costs = graph[node].costs;
     for (auto h : halfedges_around_face(halfedge(face_list_[f], tm_), tm_)) {
       const auto other = face(opposite(h, tm_), tm_);
       if (other == boost::graph_traits<TriangleMesh>::null_face()) continue;
       const std::size_t g = get(face_index_, other);
-      if (g <= f || !linked(f, g, labels, depth)) continue;
+      const double w = parameters_.smoothness * edge_length(h) / mean_edge_length_ * crease_weight(h);
+      const auto inside = node_of.find(g);
+      if (inside == node_of.end()) {
+        costs[0] += face_part[f] != face_part[g] ? w : 0.;
+        costs[1] += part != face_part[g] ? w : 0.;
+        continue;
+      }
+      const bool same = face_part[f] == face_part[g];
+      if (!same) costs[0] += 0.5 * w;
+      if (g < f) continue;
       Link link;
-      link.cost = parameters_.smoothness * edge_length(h) / mean_edge_length_ * crease_weight(h);
-      add_edge(node_of.at(f), node_of.at(g), link, graph);
+      link.cost = same ? w : 0.5 * w;
+      add_edge(node, inside->second, link, graph);
     }
   }
 
