@@ -4,8 +4,19 @@
 // with no error, then read back: a node per part with as many triangles as the part has
 // faces, its axis and control profiles as line primitives.
 import fs from 'node:fs';
-import Ajv2020 from 'ajv/dist/2020.js';
-import validator from 'gltf-validator';
+
+// an npm package of the viewer's, or the command that installs them when it is missing
+async function load(name) {
+  try {
+    return (await import(name)).default;
+  } catch (error) {
+    if (error.code !== 'ERR_MODULE_NOT_FOUND') throw error;
+    console.error(`FAILED: ${name} is not installed: run scripts/install_viewer.sh (the viewer's npm packages)`);
+    process.exit(1);
+  }
+}
+const Ajv2020 = await load('ajv/dist/2020.js');
+const validator = await load('gltf-validator');
 
 const [schemaPath, ...prefixes] = process.argv.slice(2);
 const ajv = new Ajv2020({ allErrors: true, strict: true });
