@@ -209,24 +209,26 @@ private:
                                        const std::vector<std::size_t>& initial, const std::vector<Part_profiles>& parts,
                                        std::vector<std::size_t>& face_part) const
   {
+    // the faces the move may change, in the region's order, so that the graph is the same
+    // in every run; face movable[k] is node k
+    std::vector<std::size_t> movable;
+    for (std::size_t f : region)
+      if (face_part[f] != part) movable.push_back(f);
+    if (movable.empty()) return {};
     Graph graph;
     std::unordered_map<std::size_t, std::size_t> node_of;
-    for (std::size_t f : region) {
-      if (face_part[f] == part) continue;
+    for (std::size_t f : movable) {
       Node node;
       node.costs = {label_cost(f, face_part[f], initial, parts), label_cost(f, part, initial, parts)};
       node_of.emplace(f, add_vertex(node, graph));
     }
-    if (node_of.empty()) return {};
-    // in the region's order, so that the graph is the same in every run
-    for (std::size_t f : region)
-      if (face_part[f] != part) add_links(graph, f, node_of.at(f), node_of, part, face_part);
+    for (std::size_t k = 0; k < movable.size(); ++k) add_links(graph, movable[k], k, node_of, part, face_part);
     CGAL::alpha_expansion_graphcut(graph, get(&Link::cost, graph), get(&Node::costs, graph), get(&Node::label, graph),
                                    CGAL::parameters::vertex_index_map(get(boost::vertex_index, graph))
                                        .implementation_tag(CGAL::Alpha_expansion_boost_adjacency_list_tag()));
     std::vector<std::size_t> changed;
-    for (std::size_t f : region)
-      if (face_part[f] != part && graph[node_of.at(f)].label == 1) changed.push_back(f);
+    for (std::size_t k = 0; k < movable.size(); ++k)
+      if (graph[k].label == 1) changed.push_back(movable[k]);
     for (std::size_t f : changed) face_part[f] = part;
     return changed;
   }
