@@ -880,6 +880,27 @@ TEST(Building_blocks, CylindersCrossingOrInsideALargerOneAreDropped)
   EXPECT_EQ(left.front().faces, body.faces);
 }
 
+// Only a kept cylinder drops another: a fin's own cylinder lies mostly inside a larger one
+// that takes a stripe of the body with the fin, and that one lies mostly inside the
+// body's; the fin keeps its own (finned_body_015_300 of the proportions lost its dorsal
+// fin so), in whatever order the three come.
+TEST(Building_blocks, ACylinderDroppedByALargerOneDropsNoOther)
+{
+  const Face_grid grid(20, 20);
+  const Cover_only body = cover_of({grid.box(0, 9, 0, 19)});
+  const Cover_only stripe = cover_of({grid.box(0, 11, 0, 9)});  // 100 of its 120 faces on the body
+  // 20 of its 22 faces on the stripe, none on the body
+  const Cover_only fin = cover_of({grid.box(10, 11, 0, 9), grid.box(12, 12, 0, 1)});
+  for (const std::vector<Cover_only>& order : {std::vector<Cover_only>{body, stripe, fin},
+                                               std::vector<Cover_only>{fin, stripe, body},
+                                               std::vector<Cover_only>{stripe, fin, body}}) {
+    const std::vector<Cover_only> left = kept(grid, order);
+    ASSERT_EQ(left.size(), 2u);
+    EXPECT_TRUE(std::any_of(left.begin(), left.end(), [&](const Cover_only& c) { return c.faces == body.faces; }));
+    EXPECT_TRUE(std::any_of(left.begin(), left.end(), [&](const Cover_only& c) { return c.faces == fin.faces; }));
+  }
+}
+
 namespace {
 
 struct Priced_cover

@@ -63,7 +63,10 @@ bool crosses(const Cylinder& small, const Cylinder& large, const std::vector<std
 }
 
 // Drops the cylinders that lie mostly inside a larger one, and those that cross a larger
-// one; keeps the order of the others.
+// one; keeps the order of the others. Only a kept cylinder drops another: the largest are
+// decided first, so that a cylinder is not lost to a larger one that is itself dropped
+// (a fin's own cylinder inside a cylinder of the fin with a stripe of the body, which
+// the body's cylinder drops, would leave the fin with none).
 template <class Cylinder>
 std::vector<Cylinder> drop_contained_or_crossing(std::vector<Cylinder> cylinders,
                                                  const std::vector<std::vector<std::size_t>>& neighbours,
@@ -74,10 +77,13 @@ std::vector<Cylinder> drop_contained_or_crossing(std::vector<Cylinder> cylinders
   std::vector<double> own(cylinders.size());
   for (std::size_t c = 0; c < cylinders.size(); ++c) own[c] = faces_area(cylinders[c].faces, area);
   const auto larger = [&](std::size_t a, std::size_t b) { return own[a] > own[b] || (own[a] == own[b] && a < b); };
+  std::vector<std::size_t> largest_first(cylinders.size());
+  for (std::size_t c = 0; c < cylinders.size(); ++c) largest_first[c] = c;
+  std::sort(largest_first.begin(), largest_first.end(), larger);
   std::vector<bool> dropped(cylinders.size(), false);
-  for (std::size_t c = 0; c < cylinders.size(); ++c) {
+  for (std::size_t c : largest_first) {
     for (const auto& [d, a] : shared_areas(cylinders[c].faces, covering, area)) {
-      if (d == c || dropped[c] || !larger(d, c)) continue;
+      if (d == c || dropped[c] || dropped[d] || !larger(d, c)) continue;
       dropped[c] = a >= parameters.containment * own[c] ||
                    (a >= parameters.crossing_overlap * own[c] &&
                     crosses(cylinders[c], cylinders[d], neighbours, area, parameters.small_overlap));
