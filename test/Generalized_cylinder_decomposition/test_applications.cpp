@@ -405,6 +405,27 @@ TEST(Approximation, KeepsEveryPartOfAJunctionAndItsMinimumBudget)
   EXPECT_EQ(mesh_components(approximation), 3u);
 }
 
+// A part's end is on the surface, and capped, when its axis carried on leaves the shape
+// through the part's own faces: the lower half of a straight tube (axis 0 to 1 along z) is
+// capped at its bottom, and open at its middle, where the axis carried on leaves through
+// the upper half's cap. The ring's centre carried on to where the lower half's faces end
+// (the middle) is no nearer the surface there than at a torso's end toward its chest.
+TEST(Approximation, CapsAnEndWhereItsAxisLeavesThroughThePartsOwnFaces)
+{
+  const Mesh mesh = Synthetic_shapes::straight_tube().mesh;
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  std::vector<Mesh::Face_index> lower;
+  for (Mesh::Face_index f : faces(mesh)) {
+    double z = 0.;
+    for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) z += mesh.point(v).z() / 3.;
+    if (z < 0.5) lower.push_back(f);
+  }
+  const std::vector<std::size_t> own = GCD::internal::sorted_face_indices(slicer, lower);
+  EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, own, {0., 0., 0.05}, {0., 0., -1.}));
+  EXPECT_FALSE(GCD::internal::leaves_through_own_faces(slicer, own, {0., 0., 0.45}, {0., 0., 1.}));
+  EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, own, {0., 0., 0.25}, {1., 0., 0.}));
+}
+
 TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)
 {
   namespace S = Synthetic_shapes;

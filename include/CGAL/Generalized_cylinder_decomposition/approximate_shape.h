@@ -20,6 +20,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/profile_selection.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/swept_surface.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/AABB_tree_types.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/first_ray_hit.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/part_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/inner_walls.h>
 
@@ -109,17 +110,45 @@ std::vector<Section_points> cross_sections_of_part(const Slicer& slicer, const T
   return 2 * crossing.size() >= mostly_own.size() ? crossing : mostly_own;
 }
 
+// Whether the axis of a part, carried on from its end `end` along `direction`, leaves the
+// shape through one of the part's own faces (`own_faces`, face indices, sorted): an end on
+// the surface, a flat cap or a rounded tip. Where it leaves through another part's face,
+// the end is inside the shape, where the part meets another; a fan there would lie
+// across the other part. (Whether the end ring's centre, carried on, lies near the
+// surface says less: a torso's part carried on past its end toward the chest comes near
+// the surface at the armpits.)
+template <class Slicer>
+bool leaves_through_own_faces(const Slicer& slicer, const std::vector<std::size_t>& own_faces, const Vec3& end,
+                              const Vec3& direction)
+{
+  using Geom_traits = typename Slicer::Geom_traits;
+  const typename Geom_traits::Ray_3 ray(typename Geom_traits::Point_3(end[0], end[1], end[2]),
+                                        typename Geom_traits::Vector_3(direction[0], direction[1], direction[2]));
+  const auto hit = first_ray_hit(slicer.aabb_tree(), ray, slicer.face_index_map());
+  return hit && std::binary_search(own_faces.begin(), own_faces.end(),
+                                   std::size_t(get(slicer.face_index_map(), hit->second)));
+}
+
+// The face indices of `faces`, sorted.
+template <class Slicer, class FaceRange>
+std::vector<std::size_t> sorted_face_indices(const Slicer& slicer, const FaceRange& faces)
+{
+  std::vector<std::size_t> indices;
+  for (auto f : faces) indices.push_back(std::size_t(get(slicer.face_index_map(), f)));
+  std::sort(indices.begin(), indices.end());
+  return indices;
+}
+
 // The swept surface of a part, added to `soup`: its rings and, at each end, up to where
 // the part's own faces end along the axis, either a cap (an end on the surface: the end
 // ring carried on and narrowed as the part narrows there, then closed by a fan, so that a
 // flat end is closed flat and a rounded one rounded) or the end ring repeated there and
 // left open (an end inside the shape, where the part meets another).
-// `squared_distance_to_surface(p)` is that of point p to the mesh.
-template <class TriangleMesh, class VertexPointMap, class FaceRange, class SquaredDistance>
+// `ends_on_surface(end, direction)` says which an end is (see leaves_through_own_faces).
+template <class TriangleMesh, class VertexPointMap, class FaceRange, class EndTest>
 void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexPointMap& vpm,
                       const FaceRange& part_faces, const Sliced_part& part,
-                      const std::vector<Rectified_curve>& simplified,
-                      const SquaredDistance& squared_distance_to_surface)
+                      const std::vector<Rectified_curve>& simplified, const EndTest& ends_on_surface)
 {
   constexpr std::size_t cap_steps = 4;
   std::vector<std::vector<Vec3>> rings = interpolated_rings(part, simplified);
@@ -131,12 +160,7 @@ void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexP
   for (int end = 0; end < 2; ++end) {
     const double reach = reach_past_end(tm, vpm, part_faces, ends[end], outwards[end], 1.5 * end_radius[end]);
     const std::vector<Vec3>& ring = end == 0 ? rings.front() : rings.back();
-    // whether an end is on the surface is decided on the part's own end profile, whatever
-    // the budget made of it, so that every budget sweeps a part to the same ends
-    const std::size_t own = end == 0 ? 0 : part.curves.size() - 1;
-    capped[end] = part.closed && ring_ends_on_surface(moved_ring(placed_ring(part, part.curves[own], own, 0),
-                                                                 outwards[end], reach),
-                                                      squared_distance_to_surface);
+    capped[end] = part.closed && ends_on_surface(ends[end], outwards[end]);
     if (!(reach > 0.)) continue;
     if (!capped[end]) {
       past_ends[end].push_back(moved_ring(ring, outwards[end], reach));
@@ -172,8 +196,10 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   if (part.curves.empty()) return std::numeric_limits<double>::infinity();
   const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
   Triangle_soup soup;
-  add_part_surface(soup, tm, vpm, part_faces, part, simplified,
-                   [&](const Vec3& q) { return CGAL::to_double(slicer.aabb_tree().squared_distance(point(q))); });
+  const std::vector<std::size_t> own_faces = sorted_face_indices(slicer, part_faces);
+  add_part_surface(soup, tm, vpm, part_faces, part, simplified, [&](const Vec3& end, const Vec3& direction) {
+    return leaves_through_own_faces(slicer, own_faces, end, direction);
+  });
   if (soup.triangles.empty()) return std::numeric_limits<double>::infinity();
   typename Tree_types::Triangles triangles;
   for (const auto& t : soup.triangles)
@@ -351,17 +377,17 @@ Triangle_soup swept_parts(const Slicer& slicer, const TriangleMesh& tm, const Ve
                           const std::vector<Sliced_part>& parts, const std::vector<Controlled_curve>& curves,
                           const std::vector<const Cylinder*>& described)
 {
-  using Point_3 = typename Slicer::Point_3;
-  const auto squared_distance_to_surface = [&](const Vec3& q) {
-    return CGAL::to_double(slicer.aabb_tree().squared_distance(Point_3(q[0], q[1], q[2])));
-  };
   Triangle_soup soup;
   std::size_t next_curve = 0;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     std::vector<Rectified_curve> simplified;
     for (std::size_t k = 0; k < parts[p].chosen.size(); ++k)
       simplified.push_back(curve_through_controls(curves[next_curve++]));
-    add_part_surface(soup, tm, vpm, described[p]->faces, parts[p], simplified, squared_distance_to_surface);
+    const std::vector<std::size_t> own_faces = sorted_face_indices(slicer, described[p]->faces);
+    add_part_surface(soup, tm, vpm, described[p]->faces, parts[p], simplified,
+                     [&](const Vec3& end, const Vec3& direction) {
+                       return leaves_through_own_faces(slicer, own_faces, end, direction);
+                     });
   }
   return soup;
 }
@@ -427,8 +453,9 @@ Parts are separate surfaces, not stitched where they meet. A part keeps its leng
 end on the surface (a capped or rounded end), a closed part's end ring is carried on to
 where the part's faces end along the axis, narrowed in four steps as the part narrows
 there, and closed by a fan, so that a flat end is closed flat and a rounded one rounded;
-at an end inside the shape, where it meets another part, its end ring is repeated there and left open: a fan
-there would lie across the other part. A part cut open by the mesh's border is an open
+at an end inside the shape, where it meets another part, its end ring is repeated there
+and left open: a fan there would lie across the other part. An end is on the surface when
+the axis, carried on past it, leaves the shape through one of the part's own faces. A part cut open by the mesh's border is an open
 strip. Each wall of a hollow part (see `Generalized_cylinder::inner_walls`) is swept as a
 part of its own, along its own axis, through its own faces, and counts in `#G`. Parts
 without an axis (joints, or parts the measure could not describe) are left out and

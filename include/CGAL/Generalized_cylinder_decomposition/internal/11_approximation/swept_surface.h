@@ -133,18 +133,6 @@ inline void add_swept_surface(Triangle_soup& soup, const std::vector<std::vector
   }
 }
 
-// Whether the ring's centre is on the surface rather than inside the shape: nearer to it
-// than half the ring's mean radius. `squared_distance_to_surface(p)` is that of point p.
-template <class SquaredDistance>
-bool ring_ends_on_surface(const std::vector<Vec3>& ring, const SquaredDistance& squared_distance_to_surface)
-{
-  const Vec3 centre = ring_centre(ring);
-  double radius = 0.;
-  for (const Vec3& p : ring) radius += norm(sub(p, centre));
-  radius /= double(ring.size());
-  return squared_distance_to_surface(centre) <= 0.25 * radius * radius;
-}
-
 }  // namespace internal
 }  // namespace Generalized_cylinder_decomposition
 }  // namespace CGAL
