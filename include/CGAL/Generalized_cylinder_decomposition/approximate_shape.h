@@ -114,9 +114,7 @@ std::vector<Section_points> cross_sections_of_part(const Slicer& slicer, const T
 // shape through one of the part's own faces (`own_faces`, face indices, sorted): an end on
 // the surface, a flat cap or a rounded tip. Where it leaves through another part's face,
 // the end is inside the shape, where the part meets another; a fan there would lie
-// across the other part. (Whether the end ring's centre, carried on, lies near the
-// surface says less: a torso's part carried on past its end toward the chest comes near
-// the surface at the armpits.)
+// across the other part.
 template <class Slicer>
 bool leaves_through_own_faces(const Slicer& slicer, const std::vector<std::size_t>& own_faces, const Vec3& end,
                               const Vec3& direction)
@@ -139,16 +137,108 @@ std::vector<std::size_t> sorted_face_indices(const Slicer& slicer, const FaceRan
   return indices;
 }
 
+// The two ways to close an end of a part's swept surface: the rings past its end ring
+// `ring` that carry it on and narrow it to a fan (`capped`), or the end ring repeated
+// where the part's faces end, left open (`open`); empty where no face reaches past it.
+struct End_closures
+{
+  Vec3 end, outward;
+  double radius = 0.;  // of the part's faces counted past the end, from the axis line
+  std::vector<Vec3> ring;
+  std::vector<std::vector<Vec3>> capped, open;
+};
+
+// The surface that closes an end: its end ring, the rings past it, and the fan when capped.
+inline Triangle_soup closure_surface(const End_closures& closures, bool capped)
+{
+  Triangle_soup piece;
+  std::vector<std::vector<Vec3>> rings{closures.ring};
+  const auto& past = capped ? closures.capped : closures.open;
+  rings.insert(rings.end(), past.begin(), past.end());
+  add_swept_surface(piece, rings, true, {std::nullopt, capped ? std::optional<Vec3>(ring_centre(rings.back())) : std::nullopt});
+  return piece;
+}
+
+// How badly a closure `piece` of a part's end fits there, the two halves of the errors
+// M12 and M21 at that end: the area-weighted distance from the part's faces past the end
+// (`past`: their centroids and areas) to the piece, plus that from the piece's triangles to
+// the mesh; each sum over at most `distances` of them, evenly spread, scaled up.
+template <class Slicer>
+double closure_misfit(const Slicer& slicer, const std::vector<std::pair<Vec3, double>>& past,
+                      const Triangle_soup& piece)
+{
+  constexpr std::size_t distances = 256;
+  using Geom_traits = typename Slicer::Geom_traits;
+  using Point_3 = typename Geom_traits::Point_3;
+  using Tree_types = Triangle_tree_types<Geom_traits>;
+  const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
+  typename Tree_types::Triangles triangles;
+  for (const auto& t : piece.triangles)
+    triangles.emplace_back(point(piece.points[t[0]]), point(piece.points[t[1]]), point(piece.points[t[2]]));
+  double to_piece = 0., to_mesh = 0.;
+  if (!triangles.empty()) {
+    typename Tree_types::Tree tree(triangles.begin(), triangles.end());
+    tree.accelerate_distance_queries();
+    const std::size_t stride = std::max<std::size_t>(1, past.size() / distances);
+    for (std::size_t i = 0; i < past.size(); i += stride)
+      to_piece += past[i].second * std::sqrt(CGAL::to_double(tree.squared_distance(point(past[i].first))));
+    to_piece *= double(stride);
+  }
+  const std::size_t stride = std::max<std::size_t>(1, triangles.size() / distances);
+  for (std::size_t i = 0; i < triangles.size(); i += stride) {
+    const auto& t = triangles[i];
+    const double area = std::sqrt(CGAL::to_double(t.squared_area()));
+    to_mesh += area * std::sqrt(CGAL::to_double(slicer.aabb_tree().squared_distance(CGAL::centroid(t[0], t[1], t[2]))));
+  }
+  return to_piece + double(stride) * to_mesh;
+}
+
+// The centroids and areas of the faces of `part_faces` past the plane through `end`
+// across `outward`, within `radius` of the axis line.
+template <class TriangleMesh, class VertexPointMap, class FaceRange>
+std::vector<std::pair<Vec3, double>> faces_past_end(const TriangleMesh& tm, const VertexPointMap& vpm,
+                                                    const FaceRange& part_faces, const Vec3& end,
+                                                    const Vec3& outward, double radius)
+{
+  std::vector<std::pair<Vec3, double>> past;
+  for (auto f : part_faces) {
+    const auto corners = face_points(f, tm, vpm);
+    const Vec3 centroid = triangle_centroid(corners);
+    const Vec3 d = sub(centroid, end);
+    const double along = dot(d, outward);
+    if (along > 0. && norm(sub(d, scale(outward, along))) <= radius)
+      past.emplace_back(centroid, 0.5 * norm(cross(sub(corners[1], corners[0]), sub(corners[2], corners[0]))));
+  }
+  return past;
+}
+
+// Whether an end of a part is better closed by a cap than left open: the closure that
+// fits the part's faces past the end and the mesh better (closure_misfit), and, where
+// the two fit alike (no face past the end), a cap where the axis carried on leaves the
+// shape through the part's own faces (leaves_through_own_faces).
+template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange>
+bool better_closed_by_cap(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                          const FaceRange& part_faces, const std::vector<std::size_t>& own_faces,
+                          const End_closures& closures)
+{
+  const auto past = faces_past_end(tm, vpm, part_faces, closures.end, closures.outward, closures.radius);
+  const double capped = closure_misfit(slicer, past, closure_surface(closures, true));
+  const double open = closure_misfit(slicer, past, closure_surface(closures, false));
+  if (capped != open) return capped < open;
+  return leaves_through_own_faces(slicer, own_faces, closures.end, closures.outward);
+}
+
+
 // The swept surface of a part, added to `soup`: its rings and, at each end, up to where
 // the part's own faces end along the axis, either a cap (an end on the surface: the end
 // ring carried on and narrowed as the part narrows there, then closed by a fan, so that a
 // flat end is closed flat and a rounded one rounded) or the end ring repeated there and
 // left open (an end inside the shape, where the part meets another).
-// `ends_on_surface(end, direction)` says which an end is (see leaves_through_own_faces).
-template <class TriangleMesh, class VertexPointMap, class FaceRange, class EndTest>
+// `caps(closures)` says which an end takes (see better_closed_by_cap).
+template <class TriangleMesh, class VertexPointMap, class FaceRange, class CapChoice>
 void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexPointMap& vpm,
                       const FaceRange& part_faces, const Sliced_part& part,
-                      const std::vector<Rectified_curve>& simplified, const EndTest& ends_on_surface)
+                      const std::vector<Rectified_curve>& simplified, const CapChoice& caps)
 {
   constexpr std::size_t cap_steps = 4;
   std::vector<std::vector<Vec3>> rings = interpolated_rings(part, simplified);
@@ -158,19 +248,19 @@ void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexP
   std::array<std::vector<std::vector<Vec3>>, 2> past_ends;
   std::array<bool, 2> capped{false, false};
   for (int end = 0; end < 2; ++end) {
-    const double reach = reach_past_end(tm, vpm, part_faces, ends[end], outwards[end], 1.5 * end_radius[end]);
-    const std::vector<Vec3>& ring = end == 0 ? rings.front() : rings.back();
-    capped[end] = part.closed && ends_on_surface(ends[end], outwards[end]);
-    if (!(reach > 0.)) continue;
-    if (!capped[end]) {
-      past_ends[end].push_back(moved_ring(ring, outwards[end], reach));
-      continue;
+    End_closures closures{ends[end], outwards[end], 1.5 * end_radius[end], end == 0 ? rings.front() : rings.back(),
+                          {}, {}};
+    const double reach = reach_past_end(tm, vpm, part_faces, closures.end, closures.outward, closures.radius);
+    if (reach > 0.) {
+      closures.open.push_back(moved_ring(closures.ring, closures.outward, reach));
+      const std::vector<double> widths = widths_past_end(tm, vpm, part_faces, closures.end, closures.outward,
+                                                         closures.radius, reach, end_radius[end], cap_steps);
+      for (std::size_t k = 0; k < cap_steps; ++k)
+        closures.capped.push_back(narrowed_ring(closures.ring, closures.end, closures.outward,
+                                                reach * double(k + 1) / double(cap_steps), widths[k]));
     }
-    const std::vector<double> widths = widths_past_end(tm, vpm, part_faces, ends[end], outwards[end],
-                                                       1.5 * end_radius[end], reach, end_radius[end], cap_steps);
-    for (std::size_t k = 0; k < cap_steps; ++k)
-      past_ends[end].push_back(
-          narrowed_ring(ring, ends[end], outwards[end], reach * double(k + 1) / double(cap_steps), widths[k]));
+    capped[end] = part.closed && caps(closures);
+    past_ends[end] = capped[end] ? std::move(closures.capped) : std::move(closures.open);
   }
   rings.insert(rings.begin(), past_ends[0].rbegin(), past_ends[0].rend());
   rings.insert(rings.end(), past_ends[1].begin(), past_ends[1].end());
@@ -197,8 +287,8 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
   Triangle_soup soup;
   const std::vector<std::size_t> own_faces = sorted_face_indices(slicer, part_faces);
-  add_part_surface(soup, tm, vpm, part_faces, part, simplified, [&](const Vec3& end, const Vec3& direction) {
-    return leaves_through_own_faces(slicer, own_faces, end, direction);
+  add_part_surface(soup, tm, vpm, part_faces, part, simplified, [&](const End_closures& closures) {
+    return better_closed_by_cap(slicer, tm, vpm, part_faces, own_faces, closures);
   });
   if (soup.triangles.empty()) return std::numeric_limits<double>::infinity();
   typename Tree_types::Triangles triangles;
@@ -384,10 +474,9 @@ Triangle_soup swept_parts(const Slicer& slicer, const TriangleMesh& tm, const Ve
     for (std::size_t k = 0; k < parts[p].chosen.size(); ++k)
       simplified.push_back(curve_through_controls(curves[next_curve++]));
     const std::vector<std::size_t> own_faces = sorted_face_indices(slicer, described[p]->faces);
-    add_part_surface(soup, tm, vpm, described[p]->faces, parts[p], simplified,
-                     [&](const Vec3& end, const Vec3& direction) {
-                       return leaves_through_own_faces(slicer, own_faces, end, direction);
-                     });
+    add_part_surface(soup, tm, vpm, described[p]->faces, parts[p], simplified, [&](const End_closures& closures) {
+      return better_closed_by_cap(slicer, tm, vpm, described[p]->faces, own_faces, closures);
+    });
   }
   return soup;
 }
@@ -454,8 +543,10 @@ end on the surface (a capped or rounded end), a closed part's end ring is carrie
 where the part's faces end along the axis, narrowed in four steps as the part narrows
 there, and closed by a fan, so that a flat end is closed flat and a rounded one rounded;
 at an end inside the shape, where it meets another part, its end ring is repeated there
-and left open: a fan there would lie across the other part. An end is on the surface when
-the axis, carried on past it, leaves the shape through one of the part's own faces. A part cut open by the mesh's border is an open
+and left open: a fan there would lie across the other part. Each end takes the closure
+that fits better there: the distance, by area, from the part's faces past the end to it,
+plus that from it to the mesh; where the two fit alike, it is capped when the axis,
+carried on past it, leaves the shape through one of the part's own faces. A part cut open by the mesh's border is an open
 strip. Each wall of a hollow part (see `Generalized_cylinder::inner_walls`) is swept as a
 part of its own, along its own axis, through its own faces, and counts in `#G`. Parts
 without an axis (joints, or parts the measure could not describe) are left out and
