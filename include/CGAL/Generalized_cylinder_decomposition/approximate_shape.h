@@ -155,7 +155,8 @@ inline Triangle_soup closure_surface(const End_closures& closures, bool capped)
   std::vector<std::vector<Vec3>> rings{closures.ring};
   const auto& past = capped ? closures.capped : closures.open;
   rings.insert(rings.end(), past.begin(), past.end());
-  add_swept_surface(piece, rings, true, {std::nullopt, capped ? std::optional<Vec3>(ring_centre(rings.back())) : std::nullopt});
+  const std::optional<Vec3> apex = capped ? std::optional<Vec3>(ring_centre(rings.back())) : std::nullopt;
+  add_swept_surface(piece, rings, true, {std::nullopt, apex});
   return piece;
 }
 
@@ -214,8 +215,9 @@ std::vector<std::pair<Vec3, double>> faces_past_end(const TriangleMesh& tm, cons
 
 // Whether an end of a part is better closed by a cap than left open: the closure that
 // fits the part's faces past the end and the mesh better (closure_misfit), and, where
-// the two fit alike (no face past the end), a cap where the axis carried on leaves the
-// shape through the part's own faces (leaves_through_own_faces).
+// the two score the same, a cap where the axis carried on leaves the shape through the
+// part's own faces (leaves_through_own_faces). Where no face reaches past the end, the
+// open end adds nothing and the fan is kept only if it lies on the mesh.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange>
 bool better_closed_by_cap(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
                           const FaceRange& part_faces, const std::vector<std::size_t>& own_faces,
@@ -227,7 +229,6 @@ bool better_closed_by_cap(const Slicer& slicer, const TriangleMesh& tm, const Ve
   if (capped != open) return capped < open;
   return leaves_through_own_faces(slicer, own_faces, closures.end, closures.outward);
 }
-
 
 // The swept surface of a part, added to `soup`: its rings and, at each end, up to where
 // the part's own faces end along the axis, either a cap (an end on the surface: the end
@@ -545,10 +546,11 @@ there, and closed by a fan, so that a flat end is closed flat and a rounded one 
 at an end inside the shape, where it meets another part, its end ring is repeated there
 and left open: a fan there would lie across the other part. Each end takes the closure
 that fits better there: the distance, by area, from the part's faces past the end to it,
-plus that from it to the mesh; where the two fit alike, it is capped when the axis,
-carried on past it, leaves the shape through one of the part's own faces. A part cut open by the mesh's border is an open
-strip. Each wall of a hollow part (see `Generalized_cylinder::inner_walls`) is swept as a
-part of its own, along its own axis, through its own faces, and counts in `#G`. Parts
+plus that from it to the mesh; where the two score the same, it is capped when the axis,
+carried on past it, leaves the shape through one of the part's own faces. A part cut
+open by the mesh's border is an open strip. Each wall of a hollow part (see
+`Generalized_cylinder::inner_walls`) is swept as a part of its own, along its own axis,
+through its own faces, and counts in `#G`. Parts
 without an axis (joints, or parts the measure could not describe) are left out and
 counted.
 
