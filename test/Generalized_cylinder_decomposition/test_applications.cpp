@@ -420,10 +420,9 @@ TEST(Approximation, CapsAnEndWhereItsAxisLeavesThroughThePartsOwnFaces)
     for (auto v : vertices_around_face(halfedge(f, mesh), mesh)) z += mesh.point(v).z() / 3.;
     if (z < 0.5) lower.push_back(f);
   }
-  const std::vector<std::size_t> own = GCD::internal::sorted_face_indices(slicer, lower);
-  EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, own, {0., 0., 0.05}, {0., 0., -1.}));
-  EXPECT_FALSE(GCD::internal::leaves_through_own_faces(slicer, own, {0., 0., 0.45}, {0., 0., 1.}));
-  EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, own, {0., 0., 0.25}, {1., 0., 0.}));
+  EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, lower, {0., 0., 0.05}, {0., 0., -1.}));
+  EXPECT_FALSE(GCD::internal::leaves_through_own_faces(slicer, lower, {0., 0., 0.45}, {0., 0., 1.}));
+  EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, lower, {0., 0., 0.25}, {1., 0., 0.}));
 }
 
 TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)

@@ -111,30 +111,55 @@ std::vector<Section_points> cross_sections_of_part(const Slicer& slicer, const T
 }
 
 // Whether the axis of a part, carried on from its end `end` along `direction`, leaves the
-// shape through one of the part's own faces (`own_faces`, face indices, sorted): an end on
-// the surface, a flat cap or a rounded tip. Where it leaves through another part's face,
-// the end is inside the shape, where the part meets another; a fan there would lie
-// across the other part.
-template <class Slicer>
-bool leaves_through_own_faces(const Slicer& slicer, const std::vector<std::size_t>& own_faces, const Vec3& end,
+// shape through one of the part's own faces `part_faces`: an end on the surface, a flat
+// cap or a rounded tip. Where it leaves through another part's face, the end is inside
+// the shape, where the part meets another; a fan there would lie across the other part.
+// Asked only where the two closures of an end score the same, so the part's faces are
+// searched as they are rather than indexed for every sweep.
+template <class Slicer, class FaceRange>
+bool leaves_through_own_faces(const Slicer& slicer, const FaceRange& part_faces, const Vec3& end,
                               const Vec3& direction)
 {
   using Geom_traits = typename Slicer::Geom_traits;
   const typename Geom_traits::Ray_3 ray(typename Geom_traits::Point_3(end[0], end[1], end[2]),
                                         typename Geom_traits::Vector_3(direction[0], direction[1], direction[2]));
   const auto hit = first_ray_hit(slicer.aabb_tree(), ray, slicer.face_index_map());
-  return hit && std::binary_search(own_faces.begin(), own_faces.end(),
-                                   std::size_t(get(slicer.face_index_map(), hit->second)));
+  return hit && std::find(part_faces.begin(), part_faces.end(), hit->second) != part_faces.end();
 }
 
-// The face indices of `faces`, sorted.
-template <class Slicer, class FaceRange>
-std::vector<std::size_t> sorted_face_indices(const Slicer& slicer, const FaceRange& faces)
+// The triangles of `soup`, as the AABB trees of Triangle_tree_types take them.
+template <class GeomTraits>
+typename Triangle_tree_types<GeomTraits>::Triangles soup_triangles(const Triangle_soup& soup)
 {
-  std::vector<std::size_t> indices;
-  for (auto f : faces) indices.push_back(std::size_t(get(slicer.face_index_map(), f)));
-  std::sort(indices.begin(), indices.end());
-  return indices;
+  const auto point = [](const Vec3& q) { return typename GeomTraits::Point_3(q[0], q[1], q[2]); };
+  typename Triangle_tree_types<GeomTraits>::Triangles triangles;
+  for (const auto& t : soup.triangles)
+    triangles.emplace_back(point(soup.points[t[0]]), point(soup.points[t[1]]), point(soup.points[t[2]]));
+  return triangles;
+}
+
+// The sums, over every `stride`-th of `triangles` (at most about `distances` of them), of
+// their areas and of their areas times the distances of their centroids to the mesh.
+struct Distance_to_mesh
+{
+  double weighted_distance = 0., area = 0.;
+  std::size_t stride = 1;
+};
+
+// The sums of Distance_to_mesh for `triangles`.
+template <class Slicer, class Triangles>
+Distance_to_mesh distance_to_mesh(const Slicer& slicer, const Triangles& triangles, std::size_t distances)
+{
+  Distance_to_mesh sums;
+  sums.stride = std::max<std::size_t>(1, triangles.size() / distances);
+  for (std::size_t i = 0; i < triangles.size(); i += sums.stride) {
+    const auto& t = triangles[i];
+    const double area = std::sqrt(CGAL::to_double(t.squared_area()));
+    sums.weighted_distance +=
+        area * std::sqrt(CGAL::to_double(slicer.aabb_tree().squared_distance(CGAL::centroid(t[0], t[1], t[2]))));
+    sums.area += area;
+  }
+  return sums;
 }
 
 // The two ways to close an end of a part's swept surface: the rings past its end ring
@@ -173,10 +198,8 @@ double closure_misfit(const Slicer& slicer, const std::vector<std::pair<Vec3, do
   using Point_3 = typename Geom_traits::Point_3;
   using Tree_types = Triangle_tree_types<Geom_traits>;
   const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
-  typename Tree_types::Triangles triangles;
-  for (const auto& t : piece.triangles)
-    triangles.emplace_back(point(piece.points[t[0]]), point(piece.points[t[1]]), point(piece.points[t[2]]));
-  double to_piece = 0., to_mesh = 0.;
+  const typename Tree_types::Triangles triangles = soup_triangles<Geom_traits>(piece);
+  double to_piece = 0.;
   if (!triangles.empty()) {
     typename Tree_types::Tree tree(triangles.begin(), triangles.end());
     tree.accelerate_distance_queries();
@@ -185,13 +208,8 @@ double closure_misfit(const Slicer& slicer, const std::vector<std::pair<Vec3, do
       to_piece += past[i].second * std::sqrt(CGAL::to_double(tree.squared_distance(point(past[i].first))));
     to_piece *= double(stride);
   }
-  const std::size_t stride = std::max<std::size_t>(1, triangles.size() / distances);
-  for (std::size_t i = 0; i < triangles.size(); i += stride) {
-    const auto& t = triangles[i];
-    const double area = std::sqrt(CGAL::to_double(t.squared_area()));
-    to_mesh += area * std::sqrt(CGAL::to_double(slicer.aabb_tree().squared_distance(CGAL::centroid(t[0], t[1], t[2]))));
-  }
-  return to_piece + double(stride) * to_mesh;
+  const Distance_to_mesh to_mesh = distance_to_mesh(slicer, triangles, distances);
+  return to_piece + double(to_mesh.stride) * to_mesh.weighted_distance;
 }
 
 // The centroids and areas of the faces of `part_faces` past the plane through `end`
@@ -208,7 +226,7 @@ std::vector<std::pair<Vec3, double>> faces_past_end(const TriangleMesh& tm, cons
     const Vec3 d = sub(centroid, end);
     const double along = dot(d, outward);
     if (along > 0. && norm(sub(d, scale(outward, along))) <= radius)
-      past.emplace_back(centroid, 0.5 * norm(cross(sub(corners[1], corners[0]), sub(corners[2], corners[0]))));
+      past.emplace_back(centroid, triangle_area(corners));
   }
   return past;
 }
@@ -220,14 +238,13 @@ std::vector<std::pair<Vec3, double>> faces_past_end(const TriangleMesh& tm, cons
 // open end adds nothing and the fan is kept only if it lies on the mesh.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange>
 bool better_closed_by_cap(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
-                          const FaceRange& part_faces, const std::vector<std::size_t>& own_faces,
-                          const End_closures& closures)
+                          const FaceRange& part_faces, const End_closures& closures)
 {
   const auto past = faces_past_end(tm, vpm, part_faces, closures.end, closures.outward, closures.radius);
   const double capped = closure_misfit(slicer, past, closure_surface(closures, true));
   const double open = closure_misfit(slicer, past, closure_surface(closures, false));
   if (capped != open) return capped < open;
-  return leaves_through_own_faces(slicer, own_faces, closures.end, closures.outward);
+  return leaves_through_own_faces(slicer, part_faces, closures.end, closures.outward);
 }
 
 // The swept surface of a part, added to `soup`: its rings and, at each end, up to where
@@ -287,14 +304,11 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   if (part.curves.empty()) return std::numeric_limits<double>::infinity();
   const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
   Triangle_soup soup;
-  const std::vector<std::size_t> own_faces = sorted_face_indices(slicer, part_faces);
   add_part_surface(soup, tm, vpm, part_faces, part, simplified, [&](const End_closures& closures) {
-    return better_closed_by_cap(slicer, tm, vpm, part_faces, own_faces, closures);
+    return better_closed_by_cap(slicer, tm, vpm, part_faces, closures);
   });
   if (soup.triangles.empty()) return std::numeric_limits<double>::infinity();
-  typename Tree_types::Triangles triangles;
-  for (const auto& t : soup.triangles)
-    triangles.emplace_back(point(soup.points[t[0]]), point(soup.points[t[1]]), point(soup.points[t[2]]));
+  const typename Tree_types::Triangles triangles = soup_triangles<Geom_traits>(soup);
   typename Tree_types::Tree sweep(triangles.begin(), triangles.end());
   sweep.accelerate_distance_queries();
 
@@ -309,15 +323,8 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   }
   part_to_sweep /= double(std::max<std::size_t>(counted, 1));
 
-  const std::size_t triangle_stride = std::max<std::size_t>(1, triangles.size() / distances);
-  double sweep_to_mesh = 0., sweep_area = 0.;
-  for (std::size_t i = 0; i < triangles.size(); i += triangle_stride) {
-    const double area = std::sqrt(CGAL::to_double(triangles[i].squared_area()));
-    const Point_3 centroid = CGAL::centroid(triangles[i][0], triangles[i][1], triangles[i][2]);
-    sweep_to_mesh += area * std::sqrt(CGAL::to_double(slicer.aabb_tree().squared_distance(centroid)));
-    sweep_area += area;
-  }
-  return part_to_sweep + (sweep_area > 0. ? sweep_to_mesh / sweep_area : 0.);
+  const Distance_to_mesh sweep_to_mesh = distance_to_mesh(slicer, triangles, distances);
+  return part_to_sweep + (sweep_to_mesh.area > 0. ? sweep_to_mesh.weighted_distance / sweep_to_mesh.area : 0.);
 }
 
 // The curves of `part` under a budget of its own, `profiles` profile curves and
@@ -474,9 +481,8 @@ Triangle_soup swept_parts(const Slicer& slicer, const TriangleMesh& tm, const Ve
     std::vector<Rectified_curve> simplified;
     for (std::size_t k = 0; k < parts[p].chosen.size(); ++k)
       simplified.push_back(curve_through_controls(curves[next_curve++]));
-    const std::vector<std::size_t> own_faces = sorted_face_indices(slicer, described[p]->faces);
     add_part_surface(soup, tm, vpm, described[p]->faces, parts[p], simplified, [&](const End_closures& closures) {
-      return better_closed_by_cap(slicer, tm, vpm, described[p]->faces, own_faces, closures);
+      return better_closed_by_cap(slicer, tm, vpm, described[p]->faces, closures);
     });
   }
   return soup;
