@@ -34,7 +34,10 @@ struct Decomposition_statistics
 
   /// \name The cover
   /// @{
-  double objective = 0.;        ///< the sum of the cylindricities of the parts
+  /// the cost of the cover the solver chose, the sum of `cylindricity + joint_cost` over
+  /// its parts as solved: it still counts a part that the boundary refinement emptied,
+  /// and a hollow part's inner wall taken into the outer one as one of its `inner_walls`
+  double objective = 0.;
   bool proven_optimal = false;  ///< whether the solver proved no cheaper cover exists
   std::size_t explored_nodes = 0;  ///< search nodes of the solver
   bool cancelled = false;       ///< whether the callback stopped the run

@@ -60,7 +60,9 @@ struct Generalized_cylinder
   /// the same control profiles rectified and resampled, as the profile variation compares them
   std::vector<Rectified_profile> control_profiles;
   /// the cylindricity `straightness + alpha * profile_variation`; the part's cost in the
-  /// cover is `cylindricity + joint_cost`
+  /// cover is `cylindricity + joint_cost`. For a part that is a joint alone
+  /// (`chained_cylinders` 0), the price of the simplest cylinder with its profile, while
+  /// `straightness` and `profile_variation` are what the measure found on its sections
   double cylindricity = std::numeric_limits<double>::infinity();
   /// what the joints the part took cost it: the area of theirs that its profiles do not
   /// describe, as a share of the mesh's area, times the cost of a part the measure cannot

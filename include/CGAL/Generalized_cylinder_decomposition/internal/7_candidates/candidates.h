@@ -16,7 +16,7 @@
 // - A chain is pieces of different cylinders joined through the joints between them:
 //   the joint GC between two pieces is the Hermite curve from the end of one's axis to
 //   the start of the other's, through the joint, with sections cut along it a section
-//   spacing apart as merging cuts a gap, each clipped to what lies on the joint and on
+//   spacing apart as merging cuts a gap, each clipped to what lies on that joint and on
 //   the chain's own blocks (see bridge_sections). A chain is measured on the sections of
 //   its pieces and joints in order, so the bend of its axis at the joint is priced by the
 //   straightness and a profile that changes inside the joint by the profile variation (a
@@ -26,8 +26,9 @@
 //   is cheaper than its pieces apart: criterion (5) again.
 // - Each candidate may take any of the joints it borders, bridged or not, and pays for
 //   each by how badly its description fits the joint: the area of the joint farther from
-//   the candidate's profiles than a section spacing or so, at `unmeasured_cost` for the
-//   whole mesh's area. Area that no cylinder describes is never free, and a joint goes to
+//   the candidate's profiles (a chain's with its sections across its joints: a body's
+//   cylinders chained through the body's middle, where fins leave it, describe that
+//   middle) than a section spacing or so, at `unmeasured_cost` for the whole mesh's area. Area that no cylinder describes is never free, and a joint goes to
 //   the neighbour whose profiles it continues (a cup's rim to the cup, not to the
 //   handle). A chain never goes from one wall of a hollow part to another.
 // - A joint is also a candidate alone (paper section 7: a region no cylinder describes,
@@ -204,6 +205,7 @@ class Candidate_builder
     std::vector<std::uint32_t> joints;
     Sections sections;  // oriented: the last piece's exit end last
     double cost;
+    std::vector<Vec3> bridge_points;  // of the sections across its joints
   };
 
 public:
@@ -219,6 +221,9 @@ public:
 
   Candidate_set<Geom_traits, Evaluation> build()
   {
+    face_joint_.assign(bb_.face_block.size(), std::numeric_limits<std::uint32_t>::max());
+    for (std::uint32_t j = 0; j < bb_.joints.size(); ++j)
+      for (std::size_t f : bb_.joints[j].faces) face_joint_[f] = j;
     make_pieces();
     for (std::size_t p = 0; p < pieces_.size(); ++p) {
       const Piece& piece = pieces_[p];
@@ -425,7 +430,8 @@ private:
   }
 
   // What taking joint `j` costs the candidates of `description`: its share of the area
-  // that the description's profiles do not describe (see undescribed_share), all of it
+  // that the description's profiles, a chain's sections across its joints included, do
+  // not describe (see undescribed_share), all of it
   // for a description the measure could not describe. A joint part (no pieces) pays
   // what add_joint_parts found, or nothing for a joint that borders no block, which its
   // description already prices.
@@ -437,8 +443,11 @@ private:
     if (found != joint_cost_of_.end()) return found->second;
     if (description_pieces_[description].empty()) return 0.;
     std::vector<const std::vector<Vec3>*> profiles;
-    if (result_.descriptions[description].evaluation.is_valid)
+    if (result_.descriptions[description].evaluation.is_valid) {
       for (std::size_t p : description_pieces_[description]) profiles.push_back(&pieces_[p].profile_points);
+      const auto bridge = bridge_points_.find(description);
+      if (bridge != bridge_points_.end()) profiles.push_back(&bridge->second);
+    }
     const double cost = undescribed_share(joint_samples_[j], profiles);
     joint_cost_of_.emplace(key, cost);
     return cost;
@@ -482,35 +491,37 @@ private:
     return blocks;
   }
 
-  // Whether face index `f` lies on a joint or on one of the blocks `own` (sorted).
-  bool on_joint_or_own(std::size_t f, const std::vector<std::uint32_t>& own) const
+  // Whether face index `f` lies on the joint `joint` or on one of the blocks `own` (sorted).
+  bool on_joint_or_own(std::size_t f, std::uint32_t joint, const std::vector<std::uint32_t>& own) const
   {
     const int block = bb_.face_block[f];
-    return block < 0 || std::binary_search(own.begin(), own.end(), std::uint32_t(block));
+    if (block < 0) return face_joint_[f] == joint;
+    return std::binary_search(own.begin(), own.end(), std::uint32_t(block));
   }
 
-  // Writes into `section` the part of `profile` on a joint or on the blocks `own`, the
-  // parts left out bridged by a chord; false when that is less than half of it.
-  bool clip_to(const typename Slicer::Profile& profile, const std::vector<std::uint32_t>& own,
+  // Writes into `section` the part of `profile` on the joint `joint` or on the blocks `own`,
+  // the parts left out bridged by a chord; false when that is less than half of it.
+  bool clip_to(const typename Slicer::Profile& profile, std::uint32_t joint, const std::vector<std::uint32_t>& own,
                Dense_section<Geom_traits>& section) const
   {
-    return clip_to_faces(profile, [&](std::size_t f) { return on_joint_or_own(f, own); }, section);
+    return clip_to_faces(profile, [&](std::size_t f) { return on_joint_or_own(f, joint, own); }, section);
   }
 
-  // The sections across the joint between `a` and `b`, cut along the Hermite curve between
-  // them a section spacing apart, as merging cuts a gap, each keeping only the part of its
-  // profile that lies on a joint or on the chain's own blocks `own` (the parts left out
-  // bridged by a chord). A plane across a bar where a branch leaves it also runs along the
-  // branch, whose blocks are another cylinder's: that length is not the bar's profile. The
-  // body a limb is chained through is a joint, and its profile is the chain's. A section
-  // that keeps less than half its length is mostly another cylinder's and is not measured
-  // (the bar's circle with chords where a branch as wide as it leaves would read as a
-  // narrowing of the bar).
-  Sections bridge_sections(const Dense_section<Geom_traits>& a, const Dense_section<Geom_traits>& b,
+  // The sections across the joint `joint` between `a` and `b`, cut along the Hermite curve
+  // between them a section spacing apart, as merging cuts a gap, each keeping only the
+  // part of its profile that lies on that joint or on the chain's own blocks `own` (the
+  // parts left out bridged by a chord). A plane across a bar where a branch leaves it also
+  // runs along the branch, whose blocks are another cylinder's: that length is not the
+  // bar's profile; nor is the bump of a rod lying across a plate, another joint than the
+  // one the plate's halves are chained through. The body a limb is chained through is a
+  // joint, and its profile is the chain's. A section that keeps less than half its length
+  // is mostly another cylinder's and is not measured (the bar's circle with chords where a
+  // branch as wide as it leaves would read as a narrowing of the bar).
+  Sections bridge_sections(const Dense_section<Geom_traits>& a, const Dense_section<Geom_traits>& b, std::uint32_t joint,
                            const std::vector<std::uint32_t>& own) const
   {
     const auto clipped = [&](const typename Slicer::Profile& profile, Dense_section<Geom_traits>& section) {
-      return clip_to(profile, own, section);
+      return clip_to(profile, joint, own, section);
     };
     return gap_sections_cut_by(a, b, section_spacing_,
                                [&](const Vec3& p, const Vec3& t, Dense_section<Geom_traits>& section) {
@@ -543,13 +554,16 @@ private:
         extended.pieces = chain.pieces;
         extended.pieces.push_back(q);
         extended.joints = chain.joints;
+        extended.bridge_points = chain.bridge_points;
         extended.joints.insert(std::lower_bound(extended.joints.begin(), extended.joints.end(), j), j);
         extended.sections = chain.pieces.size() > 1 ? chain.sections : oriented(chain.sections, c, true);
         const Sections tail = oriented(next.sections, c, false);
         if (parameters_.measure_joints) {
           const Sections bridge =
-              bridge_sections(extended.sections.back(), tail.front(), sorted_union(blocks, next.blocks));
+              bridge_sections(extended.sections.back(), tail.front(), j, sorted_union(blocks, next.blocks));
           extended.sections.insert(extended.sections.end(), bridge.begin(), bridge.end());
+          for (const auto& section : bridge)
+            for (const auto& point : section.section.points) extended.bridge_points.push_back(to_array(point));
         }
         extended.sections.insert(extended.sections.end(), tail.begin(), tail.end());
         orient_along_axis(extended.sections);
@@ -568,7 +582,7 @@ private:
     std::vector<Chain> frontier;
     for (std::size_t p = 0; p < pieces_.size(); ++p)
       if (pieces_[p].chainable && pieces_[p].sections.size() >= 2)
-        frontier.push_back(Chain{{p}, {}, pieces_[p].sections, result_.descriptions[pieces_[p].description].cost});
+        frontier.push_back(Chain{{p}, {}, pieces_[p].sections, result_.descriptions[pieces_[p].description].cost, {}});
     std::set<std::vector<std::size_t>> seen;
     for (std::size_t length = 2; length <= parameters_.chain_length && !frontier.empty(); ++length) {
       std::vector<Chain> next;
@@ -619,6 +633,7 @@ private:
     d.evaluation = std::move(evaluation);
     result_.descriptions.push_back(std::move(d));
     description_pieces_.push_back(chain.pieces);
+    bridge_points_.emplace(result_.descriptions.size() - 1, chain.bridge_points);
     ++result_.chains;
     const auto& stored = result_.descriptions.back();
     add_with_joints(result_.descriptions.size() - 1, stored.blocks, stored.joints, bordering);
@@ -635,8 +650,10 @@ private:
   Candidate_parameters parameters_;
   std::vector<Piece> pieces_;
   std::vector<std::vector<std::size_t>> description_pieces_;  // the pieces of each description
+  std::map<std::size_t, std::vector<Vec3>> bridge_points_;    // a chain's description -> its Chain::bridge_points
   std::map<std::pair<std::size_t, std::uint32_t>, double> joint_cost_of_;
   std::vector<std::vector<std::size_t>> pieces_by_joint_;
+  std::vector<std::uint32_t> face_joint_;  // the joint of each face, or the largest value off the joints
   std::map<std::vector<std::size_t>, double> chain_cost_;
   std::map<std::vector<std::size_t>, std::size_t> best_over_;
   Candidate_set<Geom_traits, Evaluation> result_;
