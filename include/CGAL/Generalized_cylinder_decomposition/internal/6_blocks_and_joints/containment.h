@@ -75,8 +75,8 @@ std::vector<std::size_t> ordered_indices(std::size_t count, const Before& before
 
 // Decides the cylinders in `order`: each is dropped when `drops(c, d, shared area)` holds
 // for a cylinder d decided before it and kept, so that a dropped cylinder drops no other.
-template <class Drops>
-void drop_in_order(const std::vector<std::size_t>& order, const std::vector<std::vector<std::size_t>>& cylinder_faces,
+template <class Cylinder, class Drops>
+void drop_in_order(const std::vector<std::size_t>& order, const std::vector<Cylinder>& cylinders,
                    const std::vector<std::vector<std::uint32_t>>& covering, const std::vector<double>& area,
                    const Drops& drops, std::vector<bool>& dropped)
 {
@@ -84,7 +84,7 @@ void drop_in_order(const std::vector<std::size_t>& order, const std::vector<std:
   for (std::size_t i = 0; i < order.size(); ++i) rank[order[i]] = i;
   for (std::size_t c : order) {
     if (dropped[c]) continue;
-    for (const auto& [d, a] : shared_areas(cylinder_faces[c], covering, area))
+    for (const auto& [d, a] : shared_areas(cylinders[c].faces, covering, area))
       if (d != c && !dropped[d] && rank[d] < rank[c] && drops(c, std::size_t(d), a)) {
         dropped[c] = true;
         break;
@@ -106,24 +106,20 @@ std::vector<Cylinder> drop_contained_or_crossing(std::vector<Cylinder> cylinders
                                                  const Building_block_parameters& parameters)
 {
   const auto covering = face_incidence(cylinders, neighbours.size());
-  std::vector<std::vector<std::size_t>> cylinder_faces;
   std::vector<double> own;
-  for (const Cylinder& c : cylinders) {
-    cylinder_faces.push_back(c.faces);
-    own.push_back(faces_area(c.faces, area));
-  }
+  for (const Cylinder& c : cylinders) own.push_back(faces_area(c.faces, area));
   const auto larger = [&](std::size_t a, std::size_t b) { return own[a] > own[b] || (own[a] == own[b] && a < b); };
   const auto better = [&](std::size_t a, std::size_t b) {
     return cylindricity[a] < cylindricity[b] || (cylindricity[a] == cylindricity[b] && larger(a, b));
   };
   std::vector<bool> dropped(cylinders.size(), false);
-  drop_in_order(ordered_indices(cylinders.size(), better), cylinder_faces, covering, area,
+  drop_in_order(ordered_indices(cylinders.size(), better), cylinders, covering, area,
                 [&](std::size_t c, std::size_t d, double shared) {
                   return shared >= parameters.crossing_overlap * std::min(own[c], own[d]) &&
                          crosses(cylinders[c], cylinders[d], neighbours, area, parameters.small_overlap);
                 },
                 dropped);
-  drop_in_order(ordered_indices(cylinders.size(), larger), cylinder_faces, covering, area,
+  drop_in_order(ordered_indices(cylinders.size(), larger), cylinders, covering, area,
                 [&](std::size_t c, std::size_t, double shared) { return shared >= parameters.containment * own[c]; },
                 dropped);
   std::vector<Cylinder> kept;
