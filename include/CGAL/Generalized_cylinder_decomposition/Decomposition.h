@@ -239,8 +239,8 @@ public:
   /// \returns false if the callback stopped the run
   bool merge();
 
-  /// drops the non-local cylinders that cross better described ones or lie in larger
-  /// ones, and splits the surface into building blocks and joints.
+  /// drops the non-local cylinders contained in or crossing larger ones, and splits the
+  /// surface into building blocks and joints.
   /// \pre `merge()` was called
   /// \returns false if the callback stopped the run
   bool build_blocks_and_joints();
@@ -733,10 +733,7 @@ bool Decomposition<TriangleMesh, GeomTraits, VertexPointMap, CylindricityMeasure
 {
   CGAL_precondition(stage_ >= Stage::merged);
   return run_stage(Stage::blocks, 0.85, 0.88, [&] {
-    std::vector<double> cylindricity;
-    for (const Cylinder& c : non_local_) cylindricity.push_back(c.cylindricity());
-    non_local_ = internal::drop_contained_or_crossing(std::move(non_local_), cylindricity, neighbours_, area_,
-                                                      parameters_.blocks);
+    non_local_ = internal::drop_contained_or_crossing(std::move(non_local_), neighbours_, area_, parameters_.blocks);
     blocks_ = internal::building_blocks(non_local_, neighbours_, area_, parameters_.blocks);
     statistics_.building_blocks = blocks_.blocks.size();
     statistics_.joints = blocks_.joints.size();

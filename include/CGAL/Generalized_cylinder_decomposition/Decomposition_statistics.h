@@ -35,8 +35,9 @@ struct Decomposition_statistics
   /// \name The cover
   /// @{
   /// the cost of the cover the solver chose, the sum of `cylindricity + joint_cost` over
-  /// its parts as solved: it still counts a part that the boundary refinement emptied,
-  /// and a hollow part's inner wall taken into the outer one as one of its `inner_walls`
+  /// its parts as solved, before `refine_boundaries()` cuts them at steps and waists, moves
+  /// their boundaries (which may empty a part) and takes a hollow part's inner wall into
+  /// the outer one as one of its `inner_walls`
   double objective = 0.;
   bool proven_optimal = false;  ///< whether the solver proved no cheaper cover exists
   std::size_t explored_nodes = 0;  ///< search nodes of the solver

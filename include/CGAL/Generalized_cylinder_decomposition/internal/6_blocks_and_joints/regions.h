@@ -21,9 +21,9 @@ struct Building_block_parameters
 {
   double containment = 0.8;
   double small_overlap = 0.2;
-  /// two cylinders cross when at least this share of the smaller's area overlaps the
-  /// larger, in pieces (a transverse cylinder of a body lies mostly on the body; a handle
-  /// meets the cup's outer wall at its two ends only); the worse described is dropped
+  /// a cylinder that crosses a larger one is dropped when at least this share of its area
+  /// overlaps it (a transverse cylinder of a body lies mostly on the body; a handle meets
+  /// the cup's outer wall at its two ends only)
   double crossing_overlap = 0.4;
   double minimum_block_area = 0.001;  // as a fraction of the area of the shape
   /// a joint that borders one cylinder joins its block when its area is at most this
