@@ -179,6 +179,7 @@ void expect_every_face_in_one_part(const Synthetic_shapes::Labeled_shape& shape,
   }
   EXPECT_EQ(faces_in_parts, num_faces(shape.mesh)) << shape.name;
   EXPECT_EQ(d.statistics.parts, d.parts);
+  EXPECT_TRUE(d.statistics.proven_optimal) << shape.name;
   if (!costs_add_up) return;
   double cost = 0.;
   for (const auto& cylinder : d.cylinders) {
@@ -186,7 +187,6 @@ void expect_every_face_in_one_part(const Synthetic_shapes::Labeled_shape& shape,
     cost += cylinder.cylindricity + cylinder.joint_cost;
   }
   EXPECT_NEAR(cost, d.statistics.objective, 1e-9) << shape.name;
-  EXPECT_TRUE(d.statistics.proven_optimal) << shape.name;
 }
 
 void print_table_header()

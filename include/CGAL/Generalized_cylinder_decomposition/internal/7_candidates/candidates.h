@@ -28,9 +28,10 @@
 //   each by how badly its description fits the joint: the area of the joint farther from
 //   the candidate's profiles (a chain's with its sections across its joints: a body's
 //   cylinders chained through the body's middle, where fins leave it, describe that
-//   middle) than a section spacing or so, at `unmeasured_cost` for the whole mesh's area. Area that no cylinder describes is never free, and a joint goes to
-//   the neighbour whose profiles it continues (a cup's rim to the cup, not to the
-//   handle). A chain never goes from one wall of a hollow part to another.
+//   middle) than a section spacing or so, at `unmeasured_cost` for the whole mesh's area.
+//   Area that no cylinder describes is never free, and a joint goes to the neighbour
+//   whose profiles it continues (a cup's rim to the cup, not to the handle). A chain
+//   never goes from one wall of a hollow part to another.
 // - A joint is also a candidate alone (paper section 7: a region no cylinder describes,
 //   a sphere, is a part): described by sections along its own longest principal axis,
 //   and priced as the simplest cylinder with their profile plus the area they leave
@@ -431,10 +432,9 @@ private:
 
   // What taking joint `j` costs the candidates of `description`: its share of the area
   // that the description's profiles, a chain's sections across its joints included, do
-  // not describe (see undescribed_share), all of it
-  // for a description the measure could not describe. A joint part (no pieces) pays
-  // what add_joint_parts found, or nothing for a joint that borders no block, which its
-  // description already prices.
+  // not describe (see undescribed_share), all of it for a description the measure could
+  // not describe. A joint part (no pieces) pays what add_joint_parts found, or nothing
+  // for a joint that borders no block, which its description already prices.
   double joint_cost(std::size_t description, std::uint32_t j)
   {
     if (!parameters_.price_joints) return 0.;
@@ -517,8 +517,8 @@ private:
   // joint, and its profile is the chain's. A section that keeps less than half its length
   // is mostly another cylinder's and is not measured (the bar's circle with chords where a
   // branch as wide as it leaves would read as a narrowing of the bar).
-  Sections bridge_sections(const Dense_section<Geom_traits>& a, const Dense_section<Geom_traits>& b, std::uint32_t joint,
-                           const std::vector<std::uint32_t>& own) const
+  Sections bridge_sections(const Dense_section<Geom_traits>& a, const Dense_section<Geom_traits>& b,
+                           std::uint32_t joint, const std::vector<std::uint32_t>& own) const
   {
     const auto clipped = [&](const typename Slicer::Profile& profile, Dense_section<Geom_traits>& section) {
       return clip_to(profile, joint, own, section);
