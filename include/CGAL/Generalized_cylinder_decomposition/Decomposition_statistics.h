@@ -34,6 +34,7 @@ struct Decomposition_statistics
 
   /// \name The cover
   /// @{
+
   /// the cost of the cover the solver chose, the sum of `cylindricity + joint_cost` over
   /// its parts as solved, before `refine_boundaries()` cuts them at steps and waists, moves
   /// their boundaries (which may empty a part) and takes a hollow part's inner wall into
