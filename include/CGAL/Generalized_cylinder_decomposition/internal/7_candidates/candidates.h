@@ -222,9 +222,6 @@ public:
 
   Candidate_set<Geom_traits, Evaluation> build()
   {
-    face_joint_.assign(bb_.face_block.size(), std::numeric_limits<std::uint32_t>::max());
-    for (std::uint32_t j = 0; j < bb_.joints.size(); ++j)
-      for (std::size_t f : bb_.joints[j].faces) face_joint_[f] = j;
     make_pieces();
     for (std::size_t p = 0; p < pieces_.size(); ++p) {
       const Piece& piece = pieces_[p];
@@ -495,7 +492,7 @@ private:
   bool on_joint_or_own(std::size_t f, std::uint32_t joint, const std::vector<std::uint32_t>& own) const
   {
     const int block = bb_.face_block[f];
-    if (block < 0) return face_joint_[f] == joint;
+    if (block < 0) return std::binary_search(bb_.joints[joint].faces.begin(), bb_.joints[joint].faces.end(), f);
     return std::binary_search(own.begin(), own.end(), std::uint32_t(block));
   }
 
@@ -653,7 +650,6 @@ private:
   std::map<std::size_t, std::vector<Vec3>> bridge_points_;    // a chain's description -> its Chain::bridge_points
   std::map<std::pair<std::size_t, std::uint32_t>, double> joint_cost_of_;
   std::vector<std::vector<std::size_t>> pieces_by_joint_;
-  std::vector<std::uint32_t> face_joint_;  // the joint of each face, or the largest value off the joints
   std::map<std::vector<std::size_t>, double> chain_cost_;
   std::map<std::vector<std::size_t>, std::size_t> best_over_;
   Candidate_set<Geom_traits, Evaluation> result_;
