@@ -874,6 +874,7 @@ struct Face_grid
 struct Cover_only
 {
   std::vector<std::size_t> faces;  // sorted
+  std::vector<GI::Dense_section<Kernel>> sections;  // none but where a test needs them
 };
 
 Cover_only cover_of(std::vector<std::vector<std::size_t>> boxes)
@@ -915,6 +916,76 @@ TEST(Building_blocks, CylindersCrossingOrInsideALargerOneAreDropped)
   const std::vector<Cover_only> left = kept(grid, {across, body});
   ASSERT_EQ(left.size(), 1u);
   EXPECT_EQ(left.front().faces, body.faces);
+}
+
+namespace {
+
+// The sections of `mesh` by planes of normal `normal` through `count` points from `first`
+// to `last`.
+std::vector<GI::Dense_section<Kernel>> sections_of(const Mesh& mesh, const GI::Vec3& first, const GI::Vec3& last,
+                                                   const GI::Vec3& normal, std::size_t count)
+{
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  std::vector<GI::Dense_section<Kernel>> sections(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const GI::Vec3 point = GI::lerp(first, last, double(i) / double(count - 1));
+    EXPECT_TRUE((GI::cut_dense_section<GCD::Profile_slicer<Mesh>, Kernel>(slicer, point, normal, sections[i])));
+  }
+  return sections;
+}
+
+Cover_only with_sections(Cover_only cover, std::vector<GI::Dense_section<Kernel>> sections)
+{
+  cover.sections = std::move(sections);
+  return cover;
+}
+
+}  // namespace
+
+// A cylinder cut by planes along a tube (long thin loops swept across its thickness) is cut
+// lengthwise; the tube cut across is not, nor is a drum, whose round profiles reach far
+// beyond its short axis, nor a plate cut along its length.
+TEST(Building_blocks, ACylinderCutAlongATubeIsCutLengthwise)
+{
+  const double reach = GI::Building_block_parameters().lengthwise_reach;
+  const Mesh tube = Synthetic_shapes::straight_tube().mesh;  // radius 0.1, from z = 0 to 1
+  EXPECT_TRUE(GI::cut_lengthwise(Cover_only{{}, sections_of(tube, {0., -0.08, 0.5}, {0., 0.08, 0.5}, {0., 1., 0.}, 9)},
+                                 reach));
+  EXPECT_FALSE(GI::cut_lengthwise(Cover_only{{}, sections_of(tube, {0., 0., 0.1}, {0., 0., 0.9}, {0., 0., 1.}, 9)},
+                                  reach));
+  const Mesh drum = Synthetic_shapes::sweep(
+      Synthetic_shapes::circle(0.5), Synthetic_shapes::straight_axis(Kernel::Point_3(0, 0, 0), Kernel::Point_3(0, 0, 0.2)));
+  EXPECT_FALSE(GI::cut_lengthwise(Cover_only{{}, sections_of(drum, {0., 0., 0.02}, {0., 0., 0.18}, {0., 0., 1.}, 9)},
+                                  reach));
+  const Mesh plate = Synthetic_shapes::box(Kernel::Point_3(0, 0, 0), 1., 0.6, 0.05);
+  EXPECT_FALSE(GI::cut_lengthwise(Cover_only{{}, sections_of(plate, {-0.45, 0., 0.}, {0.45, 0., 0.}, {1., 0., 0.}, 9)},
+                                  reach));
+}
+
+// Of a cylinder and a larger one that crosses it, the larger is dropped when it is cut
+// lengthwise and the smaller is not (fins that cut a body's own cylinder in two left a
+// cylinder across the whole body the larger: finned_body_015_150 of the proportions lost
+// its body so); otherwise the smaller goes, as before.
+TEST(Building_blocks, ALargerCylinderCutLengthwiseLosesItsCrossing)
+{
+  const Face_grid grid(20, 20);
+  const Cover_only body = cover_of({grid.box(0, 9, 0, 19)});
+  // 220 faces, 80 of them on the body, in two pieces
+  const Cover_only across = cover_of({grid.box(0, 19, 2, 5), grid.box(0, 19, 12, 15), grid.box(10, 19, 6, 11)});
+  const Mesh tube = Synthetic_shapes::straight_tube().mesh;
+  const Cover_only across_lengthwise =
+      with_sections(across, sections_of(tube, {0., -0.08, 0.5}, {0., 0.08, 0.5}, {0., 1., 0.}, 9));
+  for (bool body_first : {true, false}) {
+    const auto in_order = [&](const Cover_only& other) {
+      return body_first ? std::vector<Cover_only>{body, other} : std::vector<Cover_only>{other, body};
+    };
+    const std::vector<Cover_only> plain = kept(grid, in_order(across));
+    ASSERT_EQ(plain.size(), 1u);
+    EXPECT_EQ(plain.front().faces, across.faces);
+    const std::vector<Cover_only> lengthwise = kept(grid, in_order(across_lengthwise));
+    ASSERT_EQ(lengthwise.size(), 1u);
+    EXPECT_EQ(lengthwise.front().faces, body.faces);
+  }
 }
 
 // Only a kept cylinder drops another: a fin's own cylinder lies mostly inside a larger one

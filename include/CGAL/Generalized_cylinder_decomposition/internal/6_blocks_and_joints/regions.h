@@ -25,6 +25,10 @@ struct Building_block_parameters
   /// overlaps it (a transverse cylinder of a body lies mostly on the body; a handle meets
   /// the cup's outer wall at its two ends only)
   double crossing_overlap = 0.4;
+  /// a cylinder is cut lengthwise through a part when its profiles reach farther than
+  /// this times its half axis length and than their own nearest point (a plane through a
+  /// tube's length rather than across it); see `cut_lengthwise()`
+  double lengthwise_reach = 3.;
   double minimum_block_area = 0.001;  // as a fraction of the area of the shape
   /// a joint that borders one cylinder joins its block when its area is at most this
   /// times the area of the blocks it borders (a cap); a larger one stays a joint
