@@ -79,8 +79,8 @@ inline double median_of(std::vector<double> values)
 // Whether `cylinder` is cut lengthwise through a part: its profiles reach farther from
 // their axis points than `reach` times half its axis length, and than `reach` times their
 // own nearest point. Planes through a tube's length give long thin loops, swept across the
-// tube's thickness. A drum's profiles are round, and a plate's own profiles reach no
-// farther than its length; medians, so that the caps' sections count for little.
+// tube's thickness. A drum's profiles are round, and a plate cut along its length has
+// profiles that reach half its width; medians, so that the caps' sections count for little.
 template <class Cylinder>
 bool cut_lengthwise(const Cylinder& cylinder, double reach)
 {
@@ -105,7 +105,8 @@ bool cut_lengthwise(const Cylinder& cylinder, double reach)
 }
 
 // Marks dropped the cylinders cut lengthwise that a smaller cylinder, not cut lengthwise,
-// crosses: of the two, the one along the part is kept though it is the smaller.
+// crosses: of the two, the one along the part is kept though it is the smaller. This comes
+// before the other passes, so the smaller one may still be dropped by them.
 template <class Cylinder, class Covering, class Larger>
 void drop_lengthwise_crossed(const std::vector<Cylinder>& cylinders, const Covering& covering,
                              const std::vector<std::vector<std::size_t>>& neighbours, const std::vector<double>& area,
@@ -126,7 +127,7 @@ void drop_lengthwise_crossed(const std::vector<Cylinder>& cylinders, const Cover
 
 // Drops the cylinders cut lengthwise that a cylinder along the part crosses, then those
 // that lie mostly inside a larger one, and those that cross a larger one; keeps the order
-// of the others. Only a kept cylinder drops another: the largest are
+// of the others. In the second pass only a kept cylinder drops another: the largest are
 // decided first, so that a cylinder is not lost to a larger one that is itself dropped
 // (a fin's own cylinder inside a cylinder of the fin with a stripe of the body, which
 // the body's cylinder drops, would leave the fin with none).
