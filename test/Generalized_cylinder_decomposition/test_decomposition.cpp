@@ -276,6 +276,18 @@ TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
   }
 }
 
+namespace {
+
+// The greedy merging baseline, on a pipeline whose local cylinders are built.
+GI::Greedy_decomposition greedy_baseline(const Default_decomposition::Decomposition<>& pipeline)
+{
+  return GI::greedy_merging(pipeline.slicer(), pipeline.measure(), pipeline.measured_local_cylinders(),
+                            pipeline.face_neighbours_by_index(), pipeline.face_areas(), pipeline.section_spacing(),
+                            pipeline.normalization_length(), GI::Candidate_parameters().unmeasured_cost);
+}
+
+}  // namespace
+
 // One run of the pipeline per shape, for the two stages that have a baseline:
 // - the exact cover against the greedy merging baseline. The decomposition grows
 //   cylinders as this baseline does, and a merged cylinder takes a grown one's
@@ -298,10 +310,7 @@ TEST(Decomposition, ExactCoverAndRefinedBoundariesDoAtLeastAsWellAsTheirBaseline
     Default_decomposition::Decomposition<> pipeline(shape.mesh);
     pipeline.sample();
     pipeline.build_local_cylinders();
-    const GI::Greedy_decomposition greedy =
-        GI::greedy_merging(pipeline.slicer(), pipeline.measure(), pipeline.measured_local_cylinders(),
-                           pipeline.face_neighbours_by_index(), pipeline.face_areas(), pipeline.section_spacing(),
-                           pipeline.normalization_length(), GI::Candidate_parameters().unmeasured_cost);
+    const GI::Greedy_decomposition greedy = greedy_baseline(pipeline);
     pipeline.merge();
     pipeline.build_blocks_and_joints();
     pipeline.build_candidates();
@@ -328,6 +337,22 @@ TEST(Decomposition, ExactCoverAndRefinedBoundariesDoAtLeastAsWellAsTheirBaseline
 #ifndef GCD_REDUCED_SUITE
   EXPECT_LE(refined_sum / double(with_junctions), blocks_sum / double(with_junctions));
 #endif
+}
+
+// The exact cover costs at most the greedy baseline on the proportions too (thick walls,
+// plates, fins and limbs), where joints are priced and parts of their own.
+TEST(Decomposition, ExactCoverOfTheProportionsCostsAtMostTheGreedyBaseline)
+{
+  for (const auto& shape : proportions_shapes()) {
+    Default_decomposition::Decomposition<> pipeline(shape.mesh);
+    pipeline.sample();
+    pipeline.build_local_cylinders();
+    const GI::Greedy_decomposition greedy = greedy_baseline(pipeline);
+    pipeline.merge();
+    pipeline.build_blocks_and_joints();
+    pipeline.build_candidates();
+    EXPECT_LE(pipeline.solve(GCD::Exact_cover_solver()).cost, greedy.objective + 1e-12) << shape.name;
+  }
 }
 
 // A flat strip 30 by 4 in the plane z = 0, a triangle mesh of unit squares, with what the
