@@ -278,12 +278,20 @@ TEST(Decomposition, OverlappingCoverOfTheXHasTwoParts)
 
 namespace {
 
-// The greedy merging baseline, on a pipeline whose local cylinders are built.
-GI::Greedy_decomposition greedy_baseline(const Default_decomposition::Decomposition<>& pipeline)
+// Runs `pipeline` up to its candidates and returns the greedy merging baseline, grown
+// from the same local cylinders.
+GI::Greedy_decomposition candidates_and_greedy_baseline(Default_decomposition::Decomposition<>& pipeline)
 {
-  return GI::greedy_merging(pipeline.slicer(), pipeline.measure(), pipeline.measured_local_cylinders(),
-                            pipeline.face_neighbours_by_index(), pipeline.face_areas(), pipeline.section_spacing(),
-                            pipeline.normalization_length(), GI::Candidate_parameters().unmeasured_cost);
+  pipeline.sample();
+  pipeline.build_local_cylinders();
+  GI::Greedy_decomposition greedy =
+      GI::greedy_merging(pipeline.slicer(), pipeline.measure(), pipeline.measured_local_cylinders(),
+                         pipeline.face_neighbours_by_index(), pipeline.face_areas(), pipeline.section_spacing(),
+                         pipeline.normalization_length(), GI::Candidate_parameters().unmeasured_cost);
+  pipeline.merge();
+  pipeline.build_blocks_and_joints();
+  pipeline.build_candidates();
+  return greedy;
 }
 
 }  // namespace
@@ -308,12 +316,7 @@ TEST(Decomposition, ExactCoverAndRefinedBoundariesDoAtLeastAsWellAsTheirBaseline
   std::size_t with_junctions = 0;
   for (const auto& shape : shapes()) {
     Default_decomposition::Decomposition<> pipeline(shape.mesh);
-    pipeline.sample();
-    pipeline.build_local_cylinders();
-    const GI::Greedy_decomposition greedy = greedy_baseline(pipeline);
-    pipeline.merge();
-    pipeline.build_blocks_and_joints();
-    pipeline.build_candidates();
+    const GI::Greedy_decomposition greedy = candidates_and_greedy_baseline(pipeline);
     const GCD::Set_cover cover = pipeline.solve(GCD::Exact_cover_solver());
     EXPECT_LE(cover.cost, greedy.objective + 1e-12) << shape.name;
 
@@ -345,12 +348,7 @@ TEST(Decomposition, ExactCoverOfTheProportionsCostsAtMostTheGreedyBaseline)
 {
   for (const auto& shape : proportions_shapes()) {
     Default_decomposition::Decomposition<> pipeline(shape.mesh);
-    pipeline.sample();
-    pipeline.build_local_cylinders();
-    const GI::Greedy_decomposition greedy = greedy_baseline(pipeline);
-    pipeline.merge();
-    pipeline.build_blocks_and_joints();
-    pipeline.build_candidates();
+    const GI::Greedy_decomposition greedy = candidates_and_greedy_baseline(pipeline);
     EXPECT_LE(pipeline.solve(GCD::Exact_cover_solver()).cost, greedy.objective + 1e-12) << shape.name;
   }
 }
