@@ -213,52 +213,38 @@ std::pair<Decomposed, double> decompose_into_table(const Synthetic_shapes::Label
 }  // namespace
 
 // The shapes of the proportions catalogue (hollow parts with thick walls, thin parts on
-// wide or flat ones, bodies with fins or limbs, several sizes of each); two of them under
-// the sanitizers.
+// wide or flat ones, bodies with fins or limbs, several sizes of each); under the
+// sanitizers, the one that the cylinders cut lengthwise mended and a paddle.
 std::vector<Synthetic_shapes::Labeled_shape> proportions_shapes()
 {
   std::vector<Synthetic_shapes::Labeled_shape> made;
   for (const auto& entry : Synthetic_shapes::proportions_catalogue_entries()) {
 #ifdef GCD_REDUCED_SUITE
-    if (entry.name != "finned_body_015_300" && entry.name != "paddle_080") continue;
+    if (entry.name != "finned_body_015_150" && entry.name != "paddle_080") continue;
 #endif
     made.push_back(entry.make());
   }
   return made;
 }
 
-// Every shape of the catalogue gets its part count, and of both catalogues together at
-// least 90%, with a mean 1 - Rand index against the ground truth of at most 0.03 (issue
-// #13's target).
+// Every synthetic shape, of both catalogues, gets its part count, and the mean
+// 1 - Rand index against the ground truth is at most 0.03 (issue #13).
 TEST(Decomposition, SyntheticShapesGetTheirPartCountsWithEveryFaceInOnePart)
 {
   std::size_t exact = 0, count = 0;
   double error_sum = 0.;
   print_table_header();
-  const auto add = [&](const Decomposed& d, double error, const Synthetic_shapes::Labeled_shape& shape) {
+  const auto check = [&](const Synthetic_shapes::Labeled_shape& shape, bool costs_add_up) {
+    const auto [d, error] = decompose_into_table(shape, costs_add_up);
     exact += d.parts == shape.expected_parts ? 1 : 0;
     error_sum += error;
     ++count;
+    EXPECT_EQ(d.parts, shape.expected_parts) << shape.name;
   };
-  for (const auto& shape : shapes()) {
-    const auto [d, error] = decompose_into_table(shape);
-    add(d, error, shape);
-    if (shape.name == "four_legged_animal") {
-      EXPECT_GE(d.parts + 1, shape.expected_parts);
-      EXPECT_LE(d.parts, shape.expected_parts + 1);
-    } else {
-      EXPECT_EQ(d.parts, shape.expected_parts) << shape.name;
-    }
-  }
-  for (const auto& shape : proportions_shapes()) {
-    const auto [d, error] = decompose_into_table(shape, false);
-    add(d, error, shape);
-  }
-  const double share = double(exact) / double(count);
+  for (const auto& shape : shapes()) check(shape, true);
+  for (const auto& shape : proportions_shapes()) check(shape, false);
   const double mean_error = error_sum / double(count);
-  std::printf("exact part count: %zu of %zu (%.0f%%), mean 1 - Rand index %.4f\n", exact, count, 100. * share,
-              mean_error);
-  EXPECT_GE(share, 0.9);
+  std::printf("exact part count: %zu of %zu, mean 1 - Rand index %.4f\n", exact, count, mean_error);
   EXPECT_LE(mean_error, 0.03);
 }
 
