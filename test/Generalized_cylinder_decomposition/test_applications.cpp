@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <map>
@@ -392,9 +393,12 @@ TEST(Approximation, ErrorsFallAsTheBudgetGrows)
 }
 #endif
 
+// Every part of the Y junction is there, its tube swept about the middle of its axis (the
+// union's trimming at the junction may leave slivers of a part apart from the rest of it).
 TEST(Approximation, KeepsEveryPartOfAJunctionAndItsMinimumBudget)
 {
-  const Decomposed d = decomposed(Synthetic_shapes::y_junction().mesh);
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::y_junction();
+  const Decomposed d = decomposed(shape.mesh);
   Mesh approximation;
   const auto counts = CGAL::approximate_shape(d.mesh, d.cylinders, approximation,
                                               CGAL::parameters::number_of_profiles(1).number_of_control_points(1));
@@ -402,7 +406,13 @@ TEST(Approximation, KeepsEveryPartOfAJunctionAndItsMinimumBudget)
   EXPECT_EQ(counts.parts_left_out, 0u);
   EXPECT_EQ(counts.profiles, 6u);          // the two end profiles of each part
   EXPECT_EQ(counts.control_points, 18u);   // three control points on each closed profile
-  EXPECT_EQ(mesh_components(approximation), 3u);
+  EXPECT_GE(mesh_components(approximation), 3u);
+  for (const auto& axis : shape.part_axes) {
+    const Point_3 middle = CGAL::midpoint(axis.front(), axis.back());
+    double nearest = std::numeric_limits<double>::infinity();
+    for (auto v : vertices(approximation)) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(approximation.point(v), middle)));
+    EXPECT_LT(nearest, 0.12) << "the part from " << axis.front() << " to " << axis.back();
+  }
 }
 
 // A part's end is on the surface, and capped, when its axis carried on leaves the shape
@@ -423,6 +433,160 @@ TEST(Approximation, CapsAnEndWhereItsAxisLeavesThroughThePartsOwnFaces)
   EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, lower, {0., 0., 0.05}, {0., 0., -1.}));
   EXPECT_FALSE(GCD::internal::leaves_through_own_faces(slicer, lower, {0., 0., 0.45}, {0., 0., 1.}));
   EXPECT_TRUE(GCD::internal::leaves_through_own_faces(slicer, lower, {0., 0., 0.25}, {1., 0., 0.}));
+}
+
+// An end inside the shape, where the part goes on narrowing past its last section (as a
+// limb into a joint), follows it: an open frustum (radius 0.2 at z = 0 to 0.05 at z = 1),
+// swept through its sections up to z = 0.5, is carried on to z = 1 and narrowed there to
+// about the radius of its faces, not left as wide as its last section (0.125), and not
+// closed by a fan where the mesh has no cap.
+TEST(Approximation, AnEndInsideTheShapeNarrowsAsThePartDoes)
+{
+  namespace S = Synthetic_shapes;
+  S::Sweep_options open;
+  open.capped = false;
+  const Mesh mesh = S::sweep(S::circle_with_radius([](double t) { return 0.2 - 0.15 * t; }),
+                             S::straight_axis(Point_3(0, 0, 0), Point_3(0, 0, 1)), open);
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  const std::vector<Mesh::Face_index> all(faces(mesh).begin(), faces(mesh).end());
+  const std::vector<GCD::internal::Vec3> axis{{0., 0., 0.}, {0., 0., 0.5}};
+  GCD::internal::Sliced_part part = GCD::internal::rectified_about_axis(
+      GCD::internal::cross_sections_of_part(slicer, mesh, vpm, all, axis, 0.05, 0), 64);
+  for (std::size_t i = 0; i < part.curves.size(); ++i) part.chosen.push_back(i);
+  const GCD::internal::Part_rings rings =
+      GCD::internal::part_rings(mesh, vpm, all, part, part.curves, [&](const GCD::internal::End_closures& closures) {
+        return GCD::internal::best_end_closure(slicer, mesh, vpm, all, closures, part.closed);
+      });
+  EXPECT_FALSE(rings.capped[1]);
+  const std::vector<GCD::internal::Vec3>& last = rings.rings.back();
+  const GCD::internal::Vec3 centre = GCD::internal::ring_centre(last);
+  EXPECT_NEAR(centre[2], 1., 0.02);
+  double widest = 0.;
+  for (const auto& p : last) widest = std::max(widest, GCD::internal::norm(GCD::internal::sub(p, centre)));
+  EXPECT_NEAR(widest, 0.05, 0.015);
+}
+
+// Near a junction, a plane across a part's axis also cuts its neighbour: the part's
+// section there is its own stretches alone, joined across the neighbour. The Y junction's
+// stem (radius 0.1, up to z = 0) is cut every 0.05 up its axis; above z = -0.12, where the
+// branches leave it, its sections keep only points of its own faces, all within its
+// radius of the axis, where the plane's whole profile reaches out along the branches.
+TEST(Approximation, SectionsNearAJunctionAreThePartsOwnStretches)
+{
+  const Synthetic_shapes::Labeled_shape shape = Synthetic_shapes::y_junction();
+  const Mesh& mesh = shape.mesh;
+  std::vector<Mesh::Face_index> stem;
+  for (Mesh::Face_index f : faces(mesh))
+    if (shape.part_of(f) == 0) stem.push_back(f);
+  const GCD::Profile_slicer<Mesh> slicer(mesh);
+  const std::vector<GCD::internal::Vec3> axis{{0., 0., -0.8}, {0., 0., 0.}};
+  const auto sections = GCD::internal::part_sections(slicer, mesh, get(CGAL::vertex_point, mesh), stem, axis, 0.05);
+  const auto radius = [](const GCD::internal::Vec3& p) { return std::hypot(p[0], p[1]); };
+  std::size_t near_junction = 0;
+  double whole_profile_reach = 0.;
+  for (const auto& s : sections)
+    if (s.section.axis_point[2] > -0.12)
+      for (const auto& p : s.section.points) whole_profile_reach = std::max(whole_profile_reach, radius(p));
+  for (const auto& s : GCD::internal::own_stretches_of(sections, 0.5)) {
+    if (!(s.axis_point[2] > -0.12)) continue;
+    ++near_junction;
+    for (const auto& p : s.points) EXPECT_LE(radius(p), 0.1 + 1e-9) << "at z = " << s.axis_point[2];
+  }
+  EXPECT_GE(near_junction, 1u);
+  EXPECT_GT(whole_profile_reach, 0.12);
+}
+
+// A closed box of half-width `half` about `centre`, as a swept part and its solid.
+GCD::internal::Swept_part box_part(const GCD::internal::Vec3& centre, double half, bool cavity_wall = false)
+{
+  std::vector<std::vector<GCD::internal::Vec3>> rings(2);
+  for (int r = 0; r < 2; ++r)
+    for (const auto& [x, y] : std::vector<std::pair<double, double>>{{-1., -1.}, {1., -1.}, {1., 1.}, {-1., 1.}})
+      rings[r].push_back({centre[0] + half * x, centre[1] + half * y, centre[2] + half * (r == 0 ? -1. : 1.)});
+  GCD::internal::Swept_part part;
+  GCD::internal::add_swept_surface(part.surface, rings, true,
+                                   {GCD::internal::ring_centre(rings[0]), GCD::internal::ring_centre(rings[1])});
+  if (cavity_wall)
+    part.is_cavity_wall = true;
+  else
+    part.solid = part.surface;
+  return part;
+}
+
+bool inside_box(const GCD::internal::Vec3& p, const GCD::internal::Vec3& centre, double half)
+{
+  for (int k = 0; k < 3; ++k)
+    if (!(std::abs(p[k] - centre[k]) < half)) return false;
+  return true;
+}
+
+// Where parts overlap, what lies inside another part's solid is no part of the surface
+// of their union, unless it lies on the mesh; a cavity's wall bounds no solid, and is
+// kept. Two boxes overlap, each with one side (two triangles) inside the other; a small
+// one, a cavity's wall, lies inside the first.
+TEST(Approximation, SurfaceIsTheUnionsLeavingOutWhatLiesInsideAnotherPart)
+{
+  using GCD::internal::Vec3;
+  const Vec3 a{0., 0., 0.}, b{0.75, 0., 0.}, cavity{-0.25, 0., 0.};
+  const std::vector<GCD::internal::Swept_part> parts{box_part(a, 0.5), box_part(b, 0.3), box_part(cavity, 0.15, true)};
+  const auto off_the_mesh = [](const Kernel::Point_3&) { return false; };
+  const GCD::internal::Triangle_soup united = GCD::internal::union_surface<Kernel>(parts, off_the_mesh);
+  std::size_t in_a = 0, in_b = 0, of_cavity = 0;
+  for (const auto& t : united.triangles) {
+    const Vec3 c = GCD::internal::triangle_centroid({united.points[t[0]], united.points[t[1]], united.points[t[2]]});
+    in_a += inside_box(c, a, 0.5 - 1e-9) ? 1 : 0;  // not on its own surface
+    in_b += inside_box(c, b, 0.3 - 1e-9) ? 1 : 0;
+    of_cavity += inside_box(c, cavity, 0.16) ? 1 : 0;
+  }
+  EXPECT_EQ(in_b, 0u);
+  EXPECT_EQ(in_a, of_cavity);  // the cavity's wall alone, all of it
+  EXPECT_EQ(of_cavity, parts[2].surface.triangles.size());
+  EXPECT_EQ(united.triangles.size(),
+            parts[0].surface.triangles.size() - 2 + parts[1].surface.triangles.size() - 2 + of_cavity);
+  // on the mesh, every triangle is kept
+  const auto on_the_mesh = [](const Kernel::Point_3&) { return true; };
+  const std::size_t all = parts[0].surface.triangles.size() + parts[1].surface.triangles.size() + of_cavity;
+  EXPECT_EQ(GCD::internal::union_surface<Kernel>(parts, on_the_mesh).triangles.size(), all);
+}
+
+// Between its chosen profile curves, a part whose profiles vary smoothly is nearer its
+// profiles along a Catmull-Rom spline through the curves than linearly between them (the
+// paper's higher-order interpolation): circles of radius 1 + 0.5 sin(pi z), z in [0, 1],
+// chosen at z = 0, 0.5 and 1. Where the profiles vary linearly, the choice stays linear.
+TEST(Approximation, InterpolatesProfilesAlongASplineWhereTheyVarySmoothly)
+{
+  const auto part_with_radius = [](const std::function<double(double)>& radius) {
+    std::vector<GCD::internal::Section_points> sections;
+    for (int i = 0; i <= 10; ++i) {
+      const double z = 0.1 * i;
+      GCD::internal::Section_points s{{0., 0., z}, {0., 0., 1.}, {}, true};
+      for (int k = 0; k < 64; ++k) {
+        const double angle = 2. * CGAL_PI * k / 64.;
+        s.points.push_back({radius(z) * std::cos(angle), radius(z) * std::sin(angle), z});
+      }
+      sections.push_back(std::move(s));
+    }
+    GCD::internal::Sliced_part part = GCD::internal::rectified_about_axis(sections, 64);
+    part.chosen = {0, 5, 10};
+    return part;
+  };
+  const GCD::internal::Sliced_part smooth = part_with_radius([](double z) { return 1. + 0.5 * std::sin(CGAL_PI * z); });
+  std::vector<GCD::internal::Rectified_curve> chosen;
+  for (std::size_t i : smooth.chosen) chosen.push_back(smooth.curves[i]);
+  const double linear = GCD::internal::mean_profile_error(smooth, GCD::internal::curves_along(smooth, chosen, false));
+  const double cubic = GCD::internal::mean_profile_error(smooth, GCD::internal::curves_along(smooth, chosen, true));
+  EXPECT_LT(cubic, 0.5 * linear);
+  // the rings follow the spline: at z = 0.2, radius 1 + 0.5 sin(0.2 pi) = 1.294
+  const auto rings = GCD::internal::interpolated_rings(smooth, chosen);
+  ASSERT_EQ(rings.size(), 11u);
+  EXPECT_NEAR(GCD::internal::norm(GCD::internal::sub(rings[2][0], GCD::internal::ring_centre(rings[2]))),
+              1. + 0.5 * std::sin(0.2 * CGAL_PI), 0.5 * (1. + 0.5 * std::sin(0.2 * CGAL_PI) - (1. + 0.5 * 0.4)));
+
+  const GCD::internal::Sliced_part cone = part_with_radius([](double z) { return 1. + 0.5 * z; });
+  chosen.clear();
+  for (std::size_t i : cone.chosen) chosen.push_back(cone.curves[i]);
+  EXPECT_LT(GCD::internal::mean_profile_error(cone, GCD::internal::curves_along(cone, chosen, false)), 1e-9);
 }
 
 TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)

@@ -19,13 +19,12 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/non_crossing_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/profile_selection.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/swept_surface.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/union_of_parts.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/AABB_tree_types.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/first_ray_hit.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/1_slicing/part_sections.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/9_labels/inner_walls.h>
 
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -94,20 +93,18 @@ inline double curve_radius(const Rectified_curve& curve)
   return radius;
 }
 
-// The part's sections along its axis: those that cross the part's own faces (their
-// normals at least 60 degrees from the axis) for at least 0.8 of their length, which
-// leaves out planes that cut a neighbouring part or run along a cap; when that leaves less
-// than half of the sections that lie mostly (half their length) on the part's faces, the
-// latter, for a part whose axis the measure drew at a slant to its faces.
+// The part's sections along its axis: those that lie mostly (half their length) on the
+// part's own faces, each cut down to its stretches on them. Near a junction, a plane
+// across the axis also cuts the neighbouring part; the part's own stretches there still
+// describe it (a body's flanks where its legs leave it), joined across the neighbour,
+// whose own sweep covers it.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange, class PointRange>
 std::vector<Section_points> cross_sections_of_part(const Slicer& slicer, const TriangleMesh& tm,
                                                    const VertexPointMap& vpm, const FaceRange& part_faces,
                                                    const PointRange& axis, double spacing, std::size_t wall)
 {
-  const std::vector<Part_section> sections = part_sections(slicer, tm, vpm, part_faces, axis, spacing, wall);
-  std::vector<Section_points> crossing = sections_with(sections, &Part_section::wall_length, 0.8);
-  std::vector<Section_points> mostly_own = sections_with(sections, &Part_section::own_length, 0.5);
-  return 2 * crossing.size() >= mostly_own.size() ? crossing : mostly_own;
+  constexpr double own_share = 0.5;
+  return own_stretches_of(part_sections(slicer, tm, vpm, part_faces, axis, spacing, wall), own_share);
 }
 
 // Whether the axis of a part, carried on from its end `end` along `direction`, leaves the
@@ -162,25 +159,29 @@ Distance_to_mesh distance_to_mesh(const Slicer& slicer, const Triangles& triangl
   return sums;
 }
 
-// The two ways to close an end of a part's swept surface: the rings past its end ring
-// `ring` that carry it on and narrow it to a fan (`capped`), or the end ring repeated
-// where the part's faces end, left open (`open`); empty where no face reaches past it.
+// The three ways to close an end of a part's swept surface: the end ring repeated where
+// the part's faces end, left open (`open`); the rings past it that carry it on and narrow
+// it as the part narrows there, left open (`narrowed`); the same rings closed by a fan
+// (`capped`). Both sets of rings are empty where no face reaches past the end.
+enum class End_closure { open, narrowed, capped };
+
 struct End_closures
 {
   Vec3 end, outward;
   double radius = 0.;  // of the part's faces counted past the end, from the axis line
   std::vector<Vec3> ring;
-  std::vector<std::vector<Vec3>> capped, open;
+  std::vector<std::vector<Vec3>> narrowed, open;
 };
 
 // The surface that closes an end: its end ring, the rings past it, and the fan when capped.
-inline Triangle_soup closure_surface(const End_closures& closures, bool capped)
+inline Triangle_soup closure_surface(const End_closures& closures, End_closure closure)
 {
   Triangle_soup piece;
   std::vector<std::vector<Vec3>> rings{closures.ring};
-  const auto& past = capped ? closures.capped : closures.open;
+  const auto& past = closure == End_closure::open ? closures.open : closures.narrowed;
   rings.insert(rings.end(), past.begin(), past.end());
-  const std::optional<Vec3> apex = capped ? std::optional<Vec3>(ring_centre(rings.back())) : std::nullopt;
+  const std::optional<Vec3> apex =
+      closure == End_closure::capped ? std::optional<Vec3>(ring_centre(rings.back())) : std::nullopt;
   add_swept_surface(piece, rings, true, {std::nullopt, apex});
   return piece;
 }
@@ -231,40 +232,54 @@ std::vector<std::pair<Vec3, double>> faces_past_end(const TriangleMesh& tm, cons
   return past;
 }
 
-// Whether an end of a part is better closed by a cap than left open: the closure that
-// fits the part's faces past the end and the mesh better (closure_misfit), and, where
-// the two score the same, a cap where the axis carried on leaves the shape through the
-// part's own faces (leaves_through_own_faces). Where no face reaches past the end, the
-// open end adds nothing and the fan is kept only if it lies on the mesh.
+// How an end of a part is best closed: of the closures, the one that fits the part's faces
+// past the end and the mesh best (closure_misfit), the first of equals in the order
+// capped (only for a closed part), narrowed, open; where they all score the same, capped
+// where the axis carried on leaves the shape through the part's own faces
+// (leaves_through_own_faces), and open otherwise. Where no face reaches past the end, the
+// open ends add nothing and the fan is kept only if it lies on the mesh.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange>
-bool better_closed_by_cap(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
-                          const FaceRange& part_faces, const End_closures& closures)
+End_closure best_end_closure(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                             const FaceRange& part_faces, const End_closures& closures, bool closed)
 {
   const auto past = faces_past_end(tm, vpm, part_faces, closures.end, closures.outward, closures.radius);
-  const double capped = closure_misfit(slicer, past, closure_surface(closures, true));
-  const double open = closure_misfit(slicer, past, closure_surface(closures, false));
-  if (capped != open) return capped < open;
-  return leaves_through_own_faces(slicer, part_faces, closures.end, closures.outward);
+  const double open = closure_misfit(slicer, past, closure_surface(closures, End_closure::open));
+  const double narrowed = closure_misfit(slicer, past, closure_surface(closures, End_closure::narrowed));
+  if (!closed) return narrowed < open ? End_closure::narrowed : End_closure::open;
+  const double capped = closure_misfit(slicer, past, closure_surface(closures, End_closure::capped));
+  if (capped == open && capped == narrowed)
+    return leaves_through_own_faces(slicer, part_faces, closures.end, closures.outward) ? End_closure::capped
+                                                                                        : End_closure::open;
+  if (capped <= narrowed && capped <= open) return End_closure::capped;
+  return narrowed <= open ? End_closure::narrowed : End_closure::open;
 }
 
-// The swept surface of a part, added to `soup`: its rings and, at each end, up to where
-// the part's own faces end along the axis, either a cap (an end on the surface: the end
-// ring carried on and narrowed as the part narrows there, then closed by a fan, so that a
-// flat end is closed flat and a rounded one rounded) or the end ring repeated there and
-// left open (an end inside the shape, where the part meets another).
-// `caps(closures)` says which an end takes (see better_closed_by_cap).
-template <class TriangleMesh, class VertexPointMap, class FaceRange, class CapChoice>
-void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexPointMap& vpm,
-                      const FaceRange& part_faces, const Sliced_part& part,
-                      const std::vector<Rectified_curve>& simplified, const CapChoice& caps)
+// The rings of a part's swept surface, and which of its ends are capped.
+struct Part_rings
 {
-  constexpr std::size_t cap_steps = 4;
-  std::vector<std::vector<Vec3>> rings = interpolated_rings(part, simplified);
+  std::vector<std::vector<Vec3>> rings;
+  std::array<bool, 2> capped{false, false};
+};
+
+// The rings of the swept surface of a part: its interpolated rings and, at each end, up to
+// where the part's own faces end along the axis, a cap (an end on the surface: the end
+// ring carried on and narrowed as the part narrows there, then closed by a fan, so that a
+// flat end is closed flat and a rounded one rounded), the same narrowed rings left open (an
+// end inside the shape where the part narrows into another) or the end ring repeated
+// there and left open (an end inside the shape, where the part meets another).
+// `closure_of(closures)` says which an end takes (see best_end_closure).
+template <class TriangleMesh, class VertexPointMap, class FaceRange, class ClosureChoice>
+Part_rings part_rings(const TriangleMesh& tm, const VertexPointMap& vpm, const FaceRange& part_faces,
+                      const Sliced_part& part, const std::vector<Rectified_curve>& simplified,
+                      const ClosureChoice& closure_of)
+{
+  constexpr std::size_t narrowing_steps = 4;
+  Part_rings result{interpolated_rings(part, simplified)};
+  auto& rings = result.rings;
   const std::array<Vec3, 2> outwards{scale(part.frames.front().n, -1.), part.frames.back().n};
   const std::array<Vec3, 2> ends{part.axis_points.front(), part.axis_points.back()};
   const std::array<double, 2> end_radius{curve_radius(part.curves.front()), curve_radius(part.curves.back())};
   std::array<std::vector<std::vector<Vec3>>, 2> past_ends;
-  std::array<bool, 2> capped{false, false};
   for (int end = 0; end < 2; ++end) {
     End_closures closures{ends[end], outwards[end], 1.5 * end_radius[end], end == 0 ? rings.front() : rings.back(),
                           {}, {}};
@@ -272,20 +287,39 @@ void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexP
     if (reach > 0.) {
       closures.open.push_back(moved_ring(closures.ring, closures.outward, reach));
       const std::vector<double> widths = widths_past_end(tm, vpm, part_faces, closures.end, closures.outward,
-                                                         closures.radius, reach, end_radius[end], cap_steps);
-      for (std::size_t k = 0; k < cap_steps; ++k)
-        closures.capped.push_back(narrowed_ring(closures.ring, closures.end, closures.outward,
-                                                reach * double(k + 1) / double(cap_steps), widths[k]));
+                                                         closures.radius, reach, end_radius[end], narrowing_steps);
+      for (std::size_t k = 0; k < narrowing_steps; ++k)
+        closures.narrowed.push_back(narrowed_ring(closures.ring, closures.end, closures.outward,
+                                                  reach * double(k + 1) / double(narrowing_steps), widths[k]));
     }
-    capped[end] = part.closed && caps(closures);
-    past_ends[end] = capped[end] ? std::move(closures.capped) : std::move(closures.open);
+    const End_closure closure = closure_of(closures);
+    result.capped[end] = closure == End_closure::capped;
+    past_ends[end] = closure == End_closure::open ? std::move(closures.open) : std::move(closures.narrowed);
   }
   rings.insert(rings.begin(), past_ends[0].rbegin(), past_ends[0].rend());
   rings.insert(rings.end(), past_ends[1].begin(), past_ends[1].end());
-  if (rings.size() < 2 && !capped[0] && !capped[1]) return;
-  add_swept_surface(soup, rings, part.closed,
-                    {capped[0] ? std::optional<Vec3>(ring_centre(rings.front())) : std::nullopt,
-                     capped[1] ? std::optional<Vec3>(ring_centre(rings.back())) : std::nullopt});
+  return result;
+}
+
+// The fans that close the ends of `rings`: at the capped ones (`all_ends` false) or at
+// both (true).
+inline std::array<std::optional<Vec3>, 2> end_apexes(const Part_rings& rings, bool all_ends)
+{
+  std::array<std::optional<Vec3>, 2> apexes;
+  if (all_ends || rings.capped[0]) apexes[0] = ring_centre(rings.rings.front());
+  if (all_ends || rings.capped[1]) apexes[1] = ring_centre(rings.rings.back());
+  return apexes;
+}
+
+// The swept surface of a part (part_rings), added to `soup`.
+template <class TriangleMesh, class VertexPointMap, class FaceRange, class ClosureChoice>
+void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexPointMap& vpm,
+                      const FaceRange& part_faces, const Sliced_part& part,
+                      const std::vector<Rectified_curve>& simplified, const ClosureChoice& closure_of)
+{
+  const Part_rings rings = part_rings(tm, vpm, part_faces, part, simplified, closure_of);
+  if (rings.rings.size() < 2 && !rings.capped[0] && !rings.capped[1]) return;
+  add_swept_surface(soup, rings.rings, part.closed, end_apexes(rings, false));
 }
 
 // How far the surface of `part` swept through `simplified` (its chosen curves, through
@@ -305,7 +339,7 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
   Triangle_soup soup;
   add_part_surface(soup, tm, vpm, part_faces, part, simplified, [&](const End_closures& closures) {
-    return better_closed_by_cap(slicer, tm, vpm, part_faces, closures);
+    return best_end_closure(slicer, tm, vpm, part_faces, closures, part.closed);
   });
   if (soup.triangles.empty()) return std::numeric_limits<double>::infinity();
   const typename Tree_types::Triangles triangles = soup_triangles<Geom_traits>(soup);
@@ -468,40 +502,35 @@ void budgeted_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   curves = controlled_curves(parts, counts);
 }
 
-// The swept surfaces of the parts; `curves` are the chosen profile curves of all parts, in
-// part order, with their control points.
+// The swept surfaces of the parts, each with the solid it bounds (see union_of_parts.h);
+// `curves` are the chosen profile curves of all parts, in part order, with their control
+// points.
 template <class Slicer, class TriangleMesh, class VertexPointMap, class Cylinder>
-Triangle_soup swept_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
-                          const std::vector<Sliced_part>& parts, const std::vector<Controlled_curve>& curves,
-                          const std::vector<const Cylinder*>& described)
+std::vector<Swept_part> swept_parts(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                                    const std::vector<Sliced_part>& parts,
+                                    const std::vector<Controlled_curve>& curves,
+                                    const std::vector<const Cylinder*>& described)
 {
-  Triangle_soup soup;
+  std::vector<Swept_part> swept(parts.size());
   std::size_t next_curve = 0;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     std::vector<Rectified_curve> simplified;
     for (std::size_t k = 0; k < parts[p].chosen.size(); ++k)
       simplified.push_back(curve_through_controls(curves[next_curve++]));
-    add_part_surface(soup, tm, vpm, described[p]->faces, parts[p], simplified, [&](const End_closures& closures) {
-      return better_closed_by_cap(slicer, tm, vpm, described[p]->faces, closures);
-    });
+    const Part_rings rings = part_rings(tm, vpm, described[p]->faces, parts[p], simplified,
+                                        [&](const End_closures& closures) {
+                                          return best_end_closure(slicer, tm, vpm, described[p]->faces, closures,
+                                                                  parts[p].closed);
+                                        });
+    if (rings.rings.size() < 2 && !rings.capped[0] && !rings.capped[1]) continue;
+    add_swept_surface(swept[p].surface, rings.rings, parts[p].closed, end_apexes(rings, false));
+    swept[p].is_cavity_wall = part_wall(*described[p]) > 0;
+    if (parts[p].closed && !swept[p].is_cavity_wall) {
+      swept[p].solid.emplace();
+      add_swept_surface(*swept[p].solid, rings.rings, true, end_apexes(rings, true));
+    }
   }
-  return soup;
-}
-
-// Adds the soup to `output`, through CGAL's orientation of polygon soups when it is not
-// already a polygon mesh.
-template <class OutputMesh>
-void write_soup(const Triangle_soup& soup, OutputMesh& output)
-{
-  using Output_point =
-      typename boost::property_traits<typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type>::value_type;
-  std::vector<Output_point> points;
-  for (const auto& q : soup.points) points.emplace_back(q[0], q[1], q[2]);
-  std::vector<std::vector<std::size_t>> polygons;
-  for (const auto& t : soup.triangles) polygons.push_back({t[0], t[1], t[2]});
-  if (!Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    Polygon_mesh_processing::orient_polygon_soup(points, polygons);
-  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, output);
+  return swept;
 }
 
 }  // namespace internal
@@ -529,9 +558,11 @@ body, a vase's belly) it may run at a slant or across the part, whose planes cut
 lengthwise; and a part given few profiles is described best along an axis whose end
 profiles say the most of it (a bent, flat trunk is swept closest through its lengthwise
 sections, but its two end ones are slivers). Of the sections
-along an axis, those that lie on the part's own faces are kept, and of them the longest
-run in which each lies wholly ahead of the previous one's plane and that one wholly
-behind its own, so that no sweep folds over itself.
+along an axis, those that lie on the part's own faces for half their length are kept, cut
+down to their stretches on them (near a junction a plane also cuts the neighbour, which
+its own sweep describes), and of them the longest run in which each lies wholly ahead of
+the previous one's plane and that one wholly behind its own, so that no sweep folds over
+itself.
 
 The profile curves are chosen over the whole shape by the measure's recursive insertion:
 each part begins with its two end profiles, then the profile farthest from the linear
@@ -542,23 +573,33 @@ polygon through them first; each curve is then, of the polygon and the centripet
 Catmull-Rom spline through its control points, the nearer to its profile (the paper
 interpolates control points to higher order; a spline bulges past a rectangle's corners,
 where the polygon keeps them). The surface of a part is swept: at each dense plane, the
-linear interpolation of its two neighbouring profile curves (matched with the best cyclic
-offset), placed about the axis.
+interpolation of its neighbouring profile curves (matched with the best cyclic offset),
+placed about the axis: linear between the two around it, as the measure assumes, or along
+the Catmull-Rom spline through the four around it at their places along the axis (the
+paper's higher-order interpolation), whichever is nearer to the part's dense profiles.
 
-Parts are separate surfaces, not stitched where they meet. A part keeps its length: at an
-end on the surface (a capped or rounded end), a closed part's end ring is carried on to
-where the part's faces end along the axis, narrowed in four steps as the part narrows
-there, and closed by a fan, so that a flat end is closed flat and a rounded one rounded;
-at an end inside the shape, where it meets another part, its end ring is repeated there
-and left open: a fan there would lie across the other part. Each end takes the closure
-that fits better there: the distance, by area, from the part's faces past the end to it,
-plus that from it to the mesh; where the two score the same, it is capped when the axis,
-carried on past it, leaves the shape through one of the part's own faces. A part cut
-open by the mesh's border is an open strip. Each wall of a hollow part (see
-`Generalized_cylinder::inner_walls`) is swept as a part of its own, along its own axis,
-through its own faces, and counts in `#G`. Parts
-without an axis (joints, or parts the measure could not describe) are left out and
-counted.
+A part keeps its length. At an end on the surface (a capped or rounded end), a closed
+part's end ring is carried on to where the part's faces end along the axis, narrowed in
+four steps as the part narrows there, and closed by a fan, so that a flat end is closed
+flat and a rounded one rounded. At an end inside the shape, where it meets another part,
+it is carried on as far and left open, either narrowed in the same way (a limb narrowing
+into a joint) or as its end ring repeated: a fan there would lie across the other part.
+Each end takes the closure that fits best there: the distance, by area, from the part's
+faces past the end to it, plus that from it to the mesh; where they all score the same, it
+is capped when the axis, carried on past it, leaves the shape through one of the part's
+own faces. A part cut open by the mesh's border is an open strip. Each wall of a hollow
+part (see `Generalized_cylinder::inner_walls`) is swept as a part of its own, along its
+own axis, through its own faces, and counts in `#G`. Parts without an axis (joints, or
+parts the measure could not describe) are left out and counted.
+
+The approximation is the surface of the union of the parts' solids (each closed part with
+its open ends closed), with the walls of cavities: where parts overlap, the triangles of a
+part that lie inside another part's solid, and farther from the mesh than a quarter of the
+planes' spacing, are left out (an end reaching into the neighbouring part, a profile
+closed across the joint where a neighbour leaves it). Within that distance of the mesh
+they are kept: where two parts overlap on the surface, each keeps what describes it there.
+The parts are not stitched: the output is a triangle soup of the parts' pieces, made a
+polygon mesh by CGAL's orientation of polygon soups.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
         `CGAL::Parallel_if_available_tag` (the default): the parts' axes are compared on
@@ -631,11 +672,19 @@ approximate_shape(const TriangleMesh& tm, const CylinderRange& cylinders, Output
   std::vector<GCD::internal::Controlled_curve> curves;
   std::vector<const typename CylinderRange::value_type*> part_cylinders;
   const auto walls = GCD::internal::wall_cylinders(cylinders);
-  GCD::internal::budgeted_parts<ConcurrencyTag>(slicer, tm, vpm, walls, 0.01 * diagonal, profiles, control_points,
-                                                counts, parts, curves, part_cylinders);
+  const double spacing = 0.01 * diagonal;
+  GCD::internal::budgeted_parts<ConcurrencyTag>(slicer, tm, vpm, walls, spacing, profiles, control_points, counts,
+                                                parts, curves, part_cylinders);
   counts.cylinders = parts.size();
   counts.parts_left_out = walls.size() - parts.size();
-  GCD::internal::write_soup(GCD::internal::swept_parts(slicer, tm, vpm, parts, curves, part_cylinders), output);
+  // on the mesh at the sections' resolution: within a quarter of their spacing
+  const double on_mesh_distance = 0.25 * spacing;
+  const auto on_mesh = [&](const typename Geom_traits::Point_3& point) {
+    return CGAL::to_double(slicer.aabb_tree().squared_distance(point)) <= on_mesh_distance * on_mesh_distance;
+  };
+  GCD::internal::write_soup(GCD::internal::union_surface<Geom_traits>(
+                                GCD::internal::swept_parts(slicer, tm, vpm, parts, curves, part_cylinders), on_mesh),
+                            output);
   return counts;
 }
 
