@@ -410,7 +410,8 @@ TEST(Approximation, KeepsEveryPartOfAJunctionAndItsMinimumBudget)
   for (const auto& axis : shape.part_axes) {
     const Point_3 middle = CGAL::midpoint(axis.front(), axis.back());
     double nearest = std::numeric_limits<double>::infinity();
-    for (auto v : vertices(approximation)) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(approximation.point(v), middle)));
+    for (auto v : vertices(approximation))
+      nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(approximation.point(v), middle)));
     EXPECT_LT(nearest, 0.12) << "the part from " << axis.front() << " to " << axis.back();
   }
 }

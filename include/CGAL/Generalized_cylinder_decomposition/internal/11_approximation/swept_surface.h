@@ -92,10 +92,12 @@ inline Rectified_curve curve_between(const Sliced_part& part, const std::vector<
   }
   if (k == 0) knot[0] = 2. * knot[1] - knot[2];
   if (k + 2 >= matched.size()) knot[3] = 2. * knot[2] - knot[1];
+  const auto beyond = [](const Vec2& from, const Vec2& to) {
+    return Vec2{2. * to[0] - from[0], 2. * to[1] - from[1]};
+  };
   Rectified_curve curve{std::vector<Vec2>(n), matched[k].closed};
   for (std::size_t j = 0; j < n; ++j) {
     const Vec2 &p1 = matched[k].samples[j], &p2 = matched[k + 1].samples[j];
-    const auto beyond = [](const Vec2& from, const Vec2& to) { return Vec2{2. * to[0] - from[0], 2. * to[1] - from[1]}; };
     const Vec2 p0 = k > 0 ? matched[k - 1].samples[j] : beyond(p2, p1);
     const Vec2 p3 = k + 2 < matched.size() ? matched[k + 2].samples[j] : beyond(p1, p2);
     curve.samples[j] = catmull_rom_at({p0, p1, p2, p3}, knot, part.arc_length[i]);
@@ -106,8 +108,8 @@ inline Rectified_curve curve_between(const Sliced_part& part, const std::vector<
 // The curves of a part at each of its sections from its first chosen one to its last,
 // between the chosen curves `simplified[k]` (of chosen profile `part.chosen[k]`), as
 // `curve_between` interpolates them.
-inline std::vector<Rectified_curve> curves_along(const Sliced_part& part, const std::vector<Rectified_curve>& simplified,
-                                                 bool cubic)
+inline std::vector<Rectified_curve> curves_along(const Sliced_part& part,
+                                                 const std::vector<Rectified_curve>& simplified, bool cubic)
 {
   const std::vector<Rectified_curve> matched = matched_curves(simplified);
   std::vector<Rectified_curve> curves;
@@ -122,7 +124,8 @@ inline std::vector<Rectified_curve> curves_along(const Sliced_part& part, const 
 inline double mean_profile_error(const Sliced_part& part, const std::vector<Rectified_curve>& curves)
 {
   double sum = 0.;
-  for (std::size_t i = 0; i < curves.size(); ++i) sum += hausdorff_distance(part.curves[part.chosen.front() + i], curves[i]);
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    sum += hausdorff_distance(part.curves[part.chosen.front() + i], curves[i]);
   return sum / double(curves.size());
 }
 
@@ -143,7 +146,8 @@ inline std::vector<std::vector<Vec3>> interpolated_rings(const Sliced_part& part
     std::vector<Rectified_curve> cubic = curves_along(part, simplified, true);
     if (mean_profile_error(part, cubic) < mean_profile_error(part, curves)) curves = std::move(cubic);
   }
-  for (std::size_t i = 0; i < curves.size(); ++i) rings.push_back(placed_ring(part, curves[i], part.chosen.front() + i, 0));
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    rings.push_back(placed_ring(part, curves[i], part.chosen.front() + i, 0));
   return rings;
 }
 

@@ -79,7 +79,8 @@ std::vector<std::unique_ptr<Part_solid<GeomTraits>>> part_solids(const std::vect
     auto solid = std::make_unique<Part_solid<GeomTraits>>();
     write_soup(*parts[p].solid, solid->mesh);
     if (faces(solid->mesh).empty() || !CGAL::is_closed(solid->mesh)) continue;
-    solid->side = std::make_unique<Side_of_triangle_mesh<typename Part_solid<GeomTraits>::Mesh, GeomTraits>>(solid->mesh);
+    using Side = Side_of_triangle_mesh<typename Part_solid<GeomTraits>::Mesh, GeomTraits>;
+    solid->side = std::make_unique<Side>(solid->mesh);
     solids[p] = std::move(solid);
   }
   return solids;
