@@ -455,10 +455,7 @@ TEST(Approximation, AnEndInsideTheShapeNarrowsAsThePartDoes)
   GCD::internal::Sliced_part part = GCD::internal::rectified_about_axis(
       GCD::internal::cross_sections_of_part(slicer, mesh, vpm, all, axis, 0.05, 0), 64);
   for (std::size_t i = 0; i < part.curves.size(); ++i) part.chosen.push_back(i);
-  const GCD::internal::Part_rings rings =
-      GCD::internal::part_rings(mesh, vpm, all, part, part.curves, [&](const GCD::internal::End_closures& closures) {
-        return GCD::internal::best_end_closure(slicer, mesh, vpm, all, closures, part.closed);
-      });
+  const GCD::internal::Part_rings rings = GCD::internal::part_rings(slicer, mesh, vpm, all, part, part.curves);
   EXPECT_FALSE(rings.capped[1]);
   const std::vector<GCD::internal::Vec3>& last = rings.rings.back();
   const GCD::internal::Vec3 centre = GCD::internal::ring_centre(last);
@@ -575,8 +572,9 @@ TEST(Approximation, InterpolatesProfilesAlongASplineWhereTheyVarySmoothly)
   const GCD::internal::Sliced_part smooth = part_with_radius([](double z) { return 1. + 0.5 * std::sin(CGAL_PI * z); });
   std::vector<GCD::internal::Rectified_curve> chosen;
   for (std::size_t i : smooth.chosen) chosen.push_back(smooth.curves[i]);
-  const double linear = GCD::internal::mean_profile_error(smooth, GCD::internal::curves_along(smooth, chosen, false));
-  const double cubic = GCD::internal::mean_profile_error(smooth, GCD::internal::curves_along(smooth, chosen, true));
+  const auto matched = GCD::internal::matched_curves(chosen);
+  const double linear = GCD::internal::mean_profile_error(smooth, GCD::internal::curves_along(smooth, matched, false));
+  const double cubic = GCD::internal::mean_profile_error(smooth, GCD::internal::curves_along(smooth, matched, true));
   EXPECT_LT(cubic, 0.5 * linear);
   // the rings follow the spline: at z = 0.2, radius 1 + 0.5 sin(0.2 pi) = 1.294
   const auto rings = GCD::internal::interpolated_rings(smooth, chosen);
@@ -587,7 +585,9 @@ TEST(Approximation, InterpolatesProfilesAlongASplineWhereTheyVarySmoothly)
   const GCD::internal::Sliced_part cone = part_with_radius([](double z) { return 1. + 0.5 * z; });
   chosen.clear();
   for (std::size_t i : cone.chosen) chosen.push_back(cone.curves[i]);
-  EXPECT_LT(GCD::internal::mean_profile_error(cone, GCD::internal::curves_along(cone, chosen, false)), 1e-9);
+  EXPECT_LT(GCD::internal::mean_profile_error(
+                cone, GCD::internal::curves_along(cone, GCD::internal::matched_curves(chosen), false)),
+            1e-9);
 }
 
 TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)

@@ -266,12 +266,12 @@ struct Part_rings
 // ring carried on and narrowed as the part narrows there, then closed by a fan, so that a
 // flat end is closed flat and a rounded one rounded), the same narrowed rings left open (an
 // end inside the shape where the part narrows into another) or the end ring repeated
-// there and left open (an end inside the shape, where the part meets another).
-// `closure_of(closures)` says which an end takes (see best_end_closure).
-template <class TriangleMesh, class VertexPointMap, class FaceRange, class ClosureChoice>
-Part_rings part_rings(const TriangleMesh& tm, const VertexPointMap& vpm, const FaceRange& part_faces,
-                      const Sliced_part& part, const std::vector<Rectified_curve>& simplified,
-                      const ClosureChoice& closure_of)
+// there and left open (an end inside the shape, where the part meets another), as
+// best_end_closure chooses.
+template <class Slicer, class TriangleMesh, class VertexPointMap, class FaceRange>
+Part_rings part_rings(const Slicer& slicer, const TriangleMesh& tm, const VertexPointMap& vpm,
+                      const FaceRange& part_faces, const Sliced_part& part,
+                      const std::vector<Rectified_curve>& simplified)
 {
   constexpr std::size_t narrowing_steps = 4;
   Part_rings result{interpolated_rings(part, simplified)};
@@ -292,7 +292,7 @@ Part_rings part_rings(const TriangleMesh& tm, const VertexPointMap& vpm, const F
         closures.narrowed.push_back(narrowed_ring(closures.ring, closures.end, closures.outward,
                                                   reach * double(k + 1) / double(narrowing_steps), widths[k]));
     }
-    const End_closure closure = closure_of(closures);
+    const End_closure closure = best_end_closure(slicer, tm, vpm, part_faces, closures, part.closed);
     result.capped[end] = closure == End_closure::capped;
     past_ends[end] = closure == End_closure::open ? std::move(closures.open) : std::move(closures.narrowed);
   }
@@ -311,15 +311,13 @@ inline std::array<std::optional<Vec3>, 2> end_apexes(const Part_rings& rings, bo
   return apexes;
 }
 
-// The swept surface of a part (part_rings), added to `soup`.
-template <class TriangleMesh, class VertexPointMap, class FaceRange, class ClosureChoice>
-void add_part_surface(Triangle_soup& soup, const TriangleMesh& tm, const VertexPointMap& vpm,
-                      const FaceRange& part_faces, const Sliced_part& part,
-                      const std::vector<Rectified_curve>& simplified, const ClosureChoice& closure_of)
+// Adds the surface swept through `rings` to `soup`, with the fans of its capped ends;
+// returns false, adding nothing, when there is nothing to sweep.
+inline bool add_rings_surface(Triangle_soup& soup, const Part_rings& rings, bool closed)
 {
-  const Part_rings rings = part_rings(tm, vpm, part_faces, part, simplified, closure_of);
-  if (rings.rings.size() < 2 && !rings.capped[0] && !rings.capped[1]) return;
-  add_swept_surface(soup, rings.rings, part.closed, end_apexes(rings, false));
+  if (rings.rings.size() < 2 && !rings.capped[0] && !rings.capped[1]) return false;
+  add_swept_surface(soup, rings.rings, closed, end_apexes(rings, false));
+  return true;
 }
 
 // How far the surface of `part` swept through `simplified` (its chosen curves, through
@@ -338,9 +336,7 @@ double sweep_misfit(const Slicer& slicer, const TriangleMesh& tm, const VertexPo
   if (part.curves.empty()) return std::numeric_limits<double>::infinity();
   const auto point = [](const Vec3& q) { return Point_3(q[0], q[1], q[2]); };
   Triangle_soup soup;
-  add_part_surface(soup, tm, vpm, part_faces, part, simplified, [&](const End_closures& closures) {
-    return best_end_closure(slicer, tm, vpm, part_faces, closures, part.closed);
-  });
+  add_rings_surface(soup, part_rings(slicer, tm, vpm, part_faces, part, simplified), part.closed);
   if (soup.triangles.empty()) return std::numeric_limits<double>::infinity();
   const typename Tree_types::Triangles triangles = soup_triangles<Geom_traits>(soup);
   typename Tree_types::Tree sweep(triangles.begin(), triangles.end());
@@ -517,13 +513,8 @@ std::vector<Swept_part> swept_parts(const Slicer& slicer, const TriangleMesh& tm
     std::vector<Rectified_curve> simplified;
     for (std::size_t k = 0; k < parts[p].chosen.size(); ++k)
       simplified.push_back(curve_through_controls(curves[next_curve++]));
-    const Part_rings rings = part_rings(tm, vpm, described[p]->faces, parts[p], simplified,
-                                        [&](const End_closures& closures) {
-                                          return best_end_closure(slicer, tm, vpm, described[p]->faces, closures,
-                                                                  parts[p].closed);
-                                        });
-    if (rings.rings.size() < 2 && !rings.capped[0] && !rings.capped[1]) continue;
-    add_swept_surface(swept[p].surface, rings.rings, parts[p].closed, end_apexes(rings, false));
+    const Part_rings rings = part_rings(slicer, tm, vpm, described[p]->faces, parts[p], simplified);
+    if (!add_rings_surface(swept[p].surface, rings, parts[p].closed)) continue;
     swept[p].is_cavity_wall = part_wall(*described[p]) > 0;
     if (parts[p].closed && !swept[p].is_cavity_wall) {
       swept[p].solid.emplace();

@@ -106,12 +106,11 @@ inline Rectified_curve curve_between(const Sliced_part& part, const std::vector<
 }
 
 // The curves of a part at each of its sections from its first chosen one to its last,
-// between the chosen curves `simplified[k]` (of chosen profile `part.chosen[k]`), as
-// `curve_between` interpolates them.
-inline std::vector<Rectified_curve> curves_along(const Sliced_part& part,
-                                                 const std::vector<Rectified_curve>& simplified, bool cubic)
+// between the chosen curves `matched[k]` (of chosen profile `part.chosen[k]`, as
+// matched_curves matches them), as `curve_between` interpolates them.
+inline std::vector<Rectified_curve> curves_along(const Sliced_part& part, const std::vector<Rectified_curve>& matched,
+                                                 bool cubic)
 {
-  const std::vector<Rectified_curve> matched = matched_curves(simplified);
   std::vector<Rectified_curve> curves;
   for (std::size_t k = 0; k + 1 < part.chosen.size(); ++k)
     for (std::size_t i = part.chosen[k]; i < part.chosen[k + 1]; ++i)
@@ -141,9 +140,10 @@ inline std::vector<std::vector<Vec3>> interpolated_rings(const Sliced_part& part
     rings.push_back(placed_ring(part, simplified[0], part.chosen[0], 0));
     return rings;
   }
-  std::vector<Rectified_curve> curves = curves_along(part, simplified, false);
+  const std::vector<Rectified_curve> matched = matched_curves(simplified);
+  std::vector<Rectified_curve> curves = curves_along(part, matched, false);
   if (part.chosen.size() > 2) {
-    std::vector<Rectified_curve> cubic = curves_along(part, simplified, true);
+    std::vector<Rectified_curve> cubic = curves_along(part, matched, true);
     if (mean_profile_error(part, cubic) < mean_profile_error(part, curves)) curves = std::move(cubic);
   }
   for (std::size_t i = 0; i < curves.size(); ++i)

@@ -119,9 +119,8 @@ inline std::vector<Section_points> own_stretches_of(const std::vector<Part_secti
 {
   std::vector<Part_section> cut_down;
   for (const Part_section& s : sections) {
-    if (s.own_stretches.points.size() < 3) continue;
-    cut_down.push_back(s);
-    cut_down.back().section = s.own_stretches;
+    if (s.own_stretches.points.size() >= 3)
+      cut_down.push_back({s.own_stretches, s.length, s.own_length, s.wall_length, {}});
   }
   return sections_with(cut_down, &Part_section::own_length, fraction);
 }
