@@ -82,7 +82,7 @@ def approximation_section(rows):
         "paper's Figure 24 peer, the same approximation with the same budget along the branches",
         "of CGAL's mean curvature flow skeleton, each branch a part of the skeleton-driven",
         "segmentation (a face goes to the branch its vertices contracted to); its #G, #P and #C",
-        "are as built (at least two profiles per part, so #P may pass the budget). CGAL's flow",
+        "are as built (at least one profile per part, so #P may pass the budget). CGAL's flow",
         "does not give the same skeleton from run to run of the same binary (model 141: 527 and",
         "547 skeleton vertices in two runs): its result follows the allocations made before it",
         "(`benchmark/README.md`), so the MCF-axes figures move between runs of this suite; ours",

@@ -141,6 +141,29 @@ double covered_fraction(const Skeleton& skeleton, const std::vector<Point_3>& ax
   return covered / polyline_length(axis);
 }
 
+// A part along z from 0 to 1, cut by 11 planes, of circular profiles of `radius(z)`.
+// A part along z from 0 to 1 cut by 11 planes, its section at z with the 64 points at
+// `radius(z, k)` from the axis, k = 0, ..., 63 counterclockwise.
+GCD::internal::Sliced_part part_with_radii(const std::function<double(double, int)>& radius)
+{
+  std::vector<GCD::internal::Section_points> sections;
+  for (int i = 0; i <= 10; ++i) {
+    const double z = 0.1 * i;
+    GCD::internal::Section_points s{{0., 0., z}, {0., 0., 1.}, {}, true};
+    for (int k = 0; k < 64; ++k) {
+      const double angle = 2. * CGAL_PI * k / 64.;
+      s.points.push_back({radius(z, k) * std::cos(angle), radius(z, k) * std::sin(angle), z});
+    }
+    sections.push_back(std::move(s));
+  }
+  return GCD::internal::rectified_about_axis(sections, 64);
+}
+
+GCD::internal::Sliced_part part_with_radius(const std::function<double(double)>& radius)
+{
+  return part_with_radii([&radius](double z, int) { return radius(z); });
+}
+
 }  // namespace
 
 // Section 6: one branch along every part's axis, each within 1% of the diagonal of the
@@ -404,8 +427,8 @@ TEST(Approximation, KeepsEveryPartOfAJunctionAndItsMinimumBudget)
                                               CGAL::parameters::number_of_profiles(1).number_of_control_points(1));
   EXPECT_EQ(counts.cylinders, 3u);
   EXPECT_EQ(counts.parts_left_out, 0u);
-  EXPECT_EQ(counts.profiles, 6u);          // the two end profiles of each part
-  EXPECT_EQ(counts.control_points, 18u);   // three control points on each closed profile
+  EXPECT_EQ(counts.profiles, 3u);         // one profile for each part
+  EXPECT_EQ(counts.control_points, 9u);   // three control points on each closed profile
   EXPECT_GE(mesh_components(approximation), 3u);
   for (const auto& axis : shape.part_axes) {
     const Point_3 middle = CGAL::midpoint(axis.front(), axis.back());
@@ -554,22 +577,8 @@ TEST(Approximation, SurfaceIsTheUnionsLeavingOutWhatLiesInsideAnotherPart)
 // chosen at z = 0, 0.5 and 1. Where the profiles vary linearly, the choice stays linear.
 TEST(Approximation, InterpolatesProfilesAlongASplineWhereTheyVarySmoothly)
 {
-  const auto part_with_radius = [](const std::function<double(double)>& radius) {
-    std::vector<GCD::internal::Section_points> sections;
-    for (int i = 0; i <= 10; ++i) {
-      const double z = 0.1 * i;
-      GCD::internal::Section_points s{{0., 0., z}, {0., 0., 1.}, {}, true};
-      for (int k = 0; k < 64; ++k) {
-        const double angle = 2. * CGAL_PI * k / 64.;
-        s.points.push_back({radius(z) * std::cos(angle), radius(z) * std::sin(angle), z});
-      }
-      sections.push_back(std::move(s));
-    }
-    GCD::internal::Sliced_part part = GCD::internal::rectified_about_axis(sections, 64);
-    part.chosen = {0, 5, 10};
-    return part;
-  };
-  const GCD::internal::Sliced_part smooth = part_with_radius([](double z) { return 1. + 0.5 * std::sin(CGAL_PI * z); });
+  GCD::internal::Sliced_part smooth = part_with_radius([](double z) { return 1. + 0.5 * std::sin(CGAL_PI * z); });
+  smooth.chosen = {0, 5, 10};
   std::vector<GCD::internal::Rectified_curve> chosen;
   for (std::size_t i : smooth.chosen) chosen.push_back(smooth.curves[i]);
   const auto matched = GCD::internal::matched_curves(chosen);
@@ -582,12 +591,51 @@ TEST(Approximation, InterpolatesProfilesAlongASplineWhereTheyVarySmoothly)
   EXPECT_NEAR(GCD::internal::norm(GCD::internal::sub(rings[2][0], GCD::internal::ring_centre(rings[2]))),
               1. + 0.5 * std::sin(0.2 * CGAL_PI), 0.5 * (1. + 0.5 * std::sin(0.2 * CGAL_PI) - (1. + 0.5 * 0.4)));
 
-  const GCD::internal::Sliced_part cone = part_with_radius([](double z) { return 1. + 0.5 * z; });
+  GCD::internal::Sliced_part cone = part_with_radius([](double z) { return 1. + 0.5 * z; });
+  cone.chosen = {0, 5, 10};
   chosen.clear();
   for (std::size_t i : cone.chosen) chosen.push_back(cone.curves[i]);
   EXPECT_LT(GCD::internal::mean_profile_error(
                 cone, GCD::internal::curves_along(cone, GCD::internal::matched_curves(chosen), false)),
             1e-9);
+}
+
+// Every part starts with one profile swept unchanged along it, and the budget goes where
+// the parts vary: with three profiles for a tube and a cone, the tube keeps one and the
+// cone gets its two ends; the tube's one profile is swept along its whole axis.
+TEST(Approximation, APartKeepsOneProfileUnlessItVaries)
+{
+  std::vector<GCD::internal::Sliced_part> parts{part_with_radius([](double) { return 1.; }),
+                                                part_with_radius([](double z) { return 1. + 0.5 * z; })};
+  EXPECT_EQ(GCD::internal::choose_profiles(parts, 3), 3u);
+  EXPECT_EQ(parts[0].chosen, std::vector<std::size_t>({5}));
+  EXPECT_EQ(parts[1].chosen, std::vector<std::size_t>({0, 10}));
+  std::vector<GCD::internal::Rectified_curve> one{parts[0].curves[5]};
+  const auto rings = GCD::internal::interpolated_rings(parts[0], one);
+  ASSERT_EQ(rings.size(), 11u);
+  EXPECT_NEAR(rings.front()[0][2], 0., 1e-12);
+  EXPECT_NEAR(rings.back()[0][2], 1., 1e-12);
+  EXPECT_NEAR(GCD::internal::norm(GCD::internal::sub(rings.back()[0], GCD::internal::ring_centre(rings.back()))), 1.,
+              1e-9);
+  // a budget below one profile per part gets one for each
+  EXPECT_EQ(GCD::internal::choose_profiles(parts, 1), 2u);
+  EXPECT_EQ(parts[1].chosen, std::vector<std::size_t>({5}));
+}
+
+// The budget goes to what is wrong all round before what is wrong at one point: swept
+// with its middle profile, a tube with a spike on one section is far from that section
+// at the spike alone (Hausdorff distance 0.5), a cone is 0.15 from its ends all round; a
+// profile more refines the cone.
+TEST(Approximation, RefinesAPartWrongAllRoundBeforeOneWithASpike)
+{
+  std::vector<GCD::internal::Sliced_part> parts{
+      part_with_radii([](double z, int k) { return std::abs(z - 0.3) < 1e-9 && k == 16 ? 1.5 : 1.; }),
+      part_with_radius([](double z) { return 1. + 0.3 * z; })};
+  EXPECT_GT(GCD::internal::hausdorff_distance(parts[0].curves[3], parts[0].curves[5]),
+            2. * GCD::internal::hausdorff_distance(parts[1].curves[0], parts[1].curves[5]));
+  EXPECT_EQ(GCD::internal::choose_profiles(parts, 3), 3u);
+  EXPECT_EQ(parts[0].chosen, std::vector<std::size_t>({5}));
+  EXPECT_EQ(parts[1].chosen, std::vector<std::size_t>({0, 10}));
 }
 
 TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)

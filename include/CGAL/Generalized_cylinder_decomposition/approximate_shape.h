@@ -451,8 +451,8 @@ inline std::vector<Controlled_curve> controlled_curves(const std::vector<Sliced_
 // (`controlled_curves`); the budget is `profiles` and `control_points`, by default 10 profiles
 // per part and 10 control points per profile, and `counts` records it. An axis is chosen
 // twice: at full resolution first, which shares the budget out among the parts, then
-// under each part's share, since a part given its two end profiles alone is described
-// best along an axis whose ends say the most of it, not the one whose dense sections do
+// under each part's share, since a part given one or two profiles is described best
+// along an axis whose chosen profiles say the most of it, not the one whose dense sections do
 // (a bent, flat trunk is swept best through its lengthwise silhouettes, but its two end
 // silhouettes are slivers).
 template <class ConcurrencyTag, class Slicer, class TriangleMesh, class VertexPointMap, class CylinderRange>
@@ -556,9 +556,15 @@ the previous one's plane and that one wholly behind its own, so that no sweep fo
 itself.
 
 The profile curves are chosen over the whole shape by the measure's recursive insertion:
-each part begins with its two end profiles, then the profile farthest from the linear
-interpolation of the chosen ones around it, in any part, is added, while the budget
-allows. The control points are chosen in the same way over all the chosen curves (three to
+each part begins with one profile, the one at the middle of its axis, swept unchanged
+along it; then, while the budget allows, what is worst described in any part is refined:
+a part swept with one profile gets its two end profiles instead, and between two chosen
+profiles the one farthest from their linear interpolation is added. How badly a dense
+profile is described is its mean distance to the curve the sweep puts in its plane, not
+the Hausdorff distance: the errors are mean distances between the surfaces, and a section
+that grazes a neighbour at one point is better described than one wrong all round. A part
+that does not vary along its axis keeps its one profile, and the profiles go to the parts
+that do. The control points are chosen in the same way over all the chosen curves (three to
 begin with on a closed curve, the ends on an open one), the farthest sample from the
 polygon through them first; each curve is then, of the polygon and the centripetal
 Catmull-Rom spline through its control points, the nearer to its profile (the paper
@@ -609,7 +615,7 @@ polygon mesh by CGAL's orientation of polygon soups.
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_profiles}
-    \cgalParamDescription{`#P`, the profile curves over the whole shape; at least two per part are used}
+    \cgalParamDescription{`#P`, the profile curves over the whole shape; at least one per part is used}
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{10 per part with an axis}
   \cgalParamNEnd

@@ -12,17 +12,21 @@
 // frame carried along the axis, as the profile variation does, but about its axis point
 // rather than its centroid, so that a profile keeps where it lies around the axis. The
 // profile curves are then chosen over the whole shape at once by the measure's recursive
-// insertion: every part starts with its two end profiles, and while the budget allows,
-// the dense profile farthest (Hausdorff distance) from the interpolation of the two
-// chosen ones around it, in any part, is chosen next. A budget that the parts' ends
-// already exceed gets the ends alone.
+// insertion: every part starts with one profile, the one about the middle of its axis,
+// swept unchanged along it; while the budget allows, the part or interval worst described
+// (the largest mean distance from one of its dense profiles to its sweep) is refined
+// next, in any part: a part swept with one profile gets its two end profiles instead, and
+// between two chosen profiles, the dense one farthest from their interpolation is chosen.
+// A budget below one profile per part gets one for each.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/polyline.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/profile_variation.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <queue>
 #include <tuple>
 #include <utility>
@@ -40,7 +44,8 @@ struct Sliced_part
   std::vector<Rectified_curve> curves;  // about the axis point, counterclockwise about the frame's normal
   std::vector<double> arc_length;
   bool closed = true;
-  std::vector<std::size_t> chosen;  // the chosen profile curves, sorted, both ends included
+  // the chosen profile curves, sorted: the middle one alone, or both ends and those between
+  std::vector<std::size_t> chosen;
 };
 
 // The rectified profiles of `sections` (at least one, all closed or all open), `samples`
@@ -70,6 +75,7 @@ struct Worst_profile
 {
   double error = 0.;
   std::size_t part = 0, first = 0, last = 0, index = 0;
+  bool swept_with_one = false;  // the part is swept with one profile: refining it chooses its two ends
   // the largest error first; among equal errors, the first part and interval
   bool operator<(const Worst_profile& other) const
   {
@@ -77,6 +83,31 @@ struct Worst_profile
            std::make_tuple(other.error, -double(other.part), -double(other.first));
   }
 };
+
+// The mean distance from a sample of `from` to the polyline of `to`.
+inline double directed_mean_distance(const Rectified_curve& from, const Rectified_curve& to)
+{
+  const std::size_t n = to.samples.size();
+  const std::size_t segments = to.closed ? n : (n > 1 ? n - 1 : 1);
+  double sum = 0.;
+  for (const Vec2& p : from.samples) {
+    double minimum = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < segments; ++j)
+      minimum = std::min(minimum, squared_distance_to_segment(p, to.samples[j], to.samples[n > 1 ? (j + 1) % n : j]));
+    sum += std::sqrt(minimum);
+  }
+  return from.samples.empty() ? 0. : sum / double(from.samples.size());
+}
+
+// How far a dense profile is from the curve that stands for it: the mean of the two
+// directed mean distances. The mean rather than the Hausdorff distance, as the errors
+// the budget is spent on are mean distances between the surfaces: a section with a
+// spike (where it grazes another part) is not worse described than one that is wrong
+// all round.
+inline double profile_error(const Rectified_curve& a, const Rectified_curve& b)
+{
+  return 0.5 * (directed_mean_distance(a, b) + directed_mean_distance(b, a));
+}
 
 inline Worst_profile worst_profile_between(const Sliced_part& part, std::size_t part_index, std::size_t first,
                                            std::size_t last)
@@ -87,7 +118,7 @@ inline Worst_profile worst_profile_between(const Sliced_part& part, std::size_t 
   for (std::size_t i = first + 1; i < last; ++i) {
     const double lambda = interpolation_parameter(part, first, last, i);
     const double error =
-        hausdorff_distance(part.curves[i], interpolate(part.curves[first], part.curves[last], offset, lambda));
+        profile_error(part.curves[i], interpolate(part.curves[first], part.curves[last], offset, lambda));
     if (error > worst.error) {
       worst.error = error;
       worst.index = i;
@@ -96,26 +127,52 @@ inline Worst_profile worst_profile_between(const Sliced_part& part, std::size_t 
   return worst;
 }
 
-// Chooses at most `budget` profile curves over all parts (at least their ends); returns
-// how many were chosen.
+// The section nearest the middle of the part's axis, by arc length (the first of two).
+inline std::size_t middle_section(const Sliced_part& part)
+{
+  const double half = 0.5 * part.arc_length.back();
+  std::size_t middle = 0;
+  for (std::size_t i = 1; i < part.arc_length.size(); ++i)
+    if (std::abs(part.arc_length[i] - half) < std::abs(part.arc_length[middle] - half)) middle = i;
+  return middle;
+}
+
+// How badly `part` is described swept with its one chosen profile unchanged along it.
+inline Worst_profile worst_profile_of_one(const Sliced_part& part, std::size_t part_index)
+{
+  const std::size_t n = part.curves.size();
+  Worst_profile worst{0., part_index, 0, n - 1, 0, true};
+  const Rectified_curve& swept = part.curves[part.chosen.front()];
+  for (std::size_t i = 0; i < n; ++i) worst.error = std::max(worst.error, profile_error(part.curves[i], swept));
+  return worst;
+}
+
+// Chooses at most `budget` profile curves over all parts (at least one each); returns how
+// many were chosen.
 inline std::size_t choose_profiles(std::vector<Sliced_part>& parts, std::size_t budget)
 {
   std::size_t chosen = 0;
   std::priority_queue<Worst_profile> queue;
   for (std::size_t p = 0; p < parts.size(); ++p) {
-    const std::size_t n = parts[p].curves.size();
-    parts[p].chosen = n > 1 ? std::vector<std::size_t>{0, n - 1} : std::vector<std::size_t>{0};
-    chosen += parts[p].chosen.size();
-    if (n > 2) queue.push(worst_profile_between(parts[p], p, 0, n - 1));
+    parts[p].chosen = {middle_section(parts[p])};
+    ++chosen;
+    if (parts[p].curves.size() > 1) queue.push(worst_profile_of_one(parts[p], p));
   }
   while (chosen < budget && !queue.empty()) {
     const Worst_profile worst = queue.top();
     queue.pop();
     if (!(worst.error > 0.)) break;
-    parts[worst.part].chosen.push_back(worst.index);
+    Sliced_part& part = parts[worst.part];
+    if (worst.swept_with_one) {
+      part.chosen = {worst.first, worst.last};
+      ++chosen;
+      queue.push(worst_profile_between(part, worst.part, worst.first, worst.last));
+      continue;
+    }
+    part.chosen.push_back(worst.index);
     ++chosen;
-    queue.push(worst_profile_between(parts[worst.part], worst.part, worst.first, worst.index));
-    queue.push(worst_profile_between(parts[worst.part], worst.part, worst.index, worst.last));
+    queue.push(worst_profile_between(part, worst.part, worst.first, worst.index));
+    queue.push(worst_profile_between(part, worst.part, worst.index, worst.last));
   }
   for (Sliced_part& part : parts) std::sort(part.chosen.begin(), part.chosen.end());
   return chosen;

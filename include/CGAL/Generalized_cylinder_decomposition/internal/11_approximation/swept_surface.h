@@ -137,7 +137,7 @@ inline std::vector<std::vector<Vec3>> interpolated_rings(const Sliced_part& part
 {
   std::vector<std::vector<Vec3>> rings;
   if (part.chosen.size() == 1) {
-    rings.push_back(placed_ring(part, simplified[0], part.chosen[0], 0));
+    for (std::size_t i = 0; i < part.curves.size(); ++i) rings.push_back(placed_ring(part, simplified[0], i, 0));
     return rings;
   }
   const std::vector<Rectified_curve> matched = matched_curves(simplified);
