@@ -141,7 +141,6 @@ double covered_fraction(const Skeleton& skeleton, const std::vector<Point_3>& ax
   return covered / polyline_length(axis);
 }
 
-// A part along z from 0 to 1, cut by 11 planes, of circular profiles of `radius(z)`.
 // A part along z from 0 to 1 cut by 11 planes, its section at z with the 64 points at
 // `radius(z, k)` from the axis, k = 0, ..., 63 counterclockwise.
 GCD::internal::Sliced_part part_with_radii(const std::function<double(double, int)>& radius)
@@ -159,6 +158,7 @@ GCD::internal::Sliced_part part_with_radii(const std::function<double(double, in
   return GCD::internal::rectified_about_axis(sections, 64);
 }
 
+// The same part with circular profiles of `radius(z)`.
 GCD::internal::Sliced_part part_with_radius(const std::function<double(double)>& radius)
 {
   return part_with_radii([&radius](double z, int) { return radius(z); });
@@ -624,8 +624,8 @@ TEST(Approximation, APartKeepsOneProfileUnlessItVaries)
 
 // The budget goes to what is wrong all round before what is wrong at one point: swept
 // with its middle profile, a tube with a spike on one section is far from that section
-// at the spike alone (Hausdorff distance 0.5), a cone is 0.15 from its ends all round; a
-// profile more refines the cone.
+// at the spike alone (in Hausdorff distance, over twice as far as the cone's ends are from
+// its middle), a cone is 0.15 from its ends all round; a profile more refines the cone.
 TEST(Approximation, RefinesAPartWrongAllRoundBeforeOneWithASpike)
 {
   std::vector<GCD::internal::Sliced_part> parts{
