@@ -75,7 +75,6 @@ struct Worst_profile
 {
   double error = 0.;
   std::size_t part = 0, first = 0, last = 0, index = 0;
-  bool swept_with_one = false;  // the part is swept with one profile: refining it chooses its two ends
   // the largest error first; among equal errors, the first part and interval
   bool operator<(const Worst_profile& other) const
   {
@@ -141,7 +140,7 @@ inline std::size_t middle_section(const Sliced_part& part)
 inline Worst_profile worst_profile_of_one(const Sliced_part& part, std::size_t part_index)
 {
   const std::size_t n = part.curves.size();
-  Worst_profile worst{0., part_index, 0, n - 1, 0, true};
+  Worst_profile worst{0., part_index, 0, n - 1, 0};
   const Rectified_curve& swept = part.curves[part.chosen.front()];
   for (std::size_t i = 0; i < n; ++i) worst.error = std::max(worst.error, profile_error(part.curves[i], swept));
   return worst;
@@ -163,16 +162,15 @@ inline std::size_t choose_profiles(std::vector<Sliced_part>& parts, std::size_t 
     queue.pop();
     if (!(worst.error > 0.)) break;
     Sliced_part& part = parts[worst.part];
-    if (worst.swept_with_one) {
+    if (part.chosen.size() == 1) {  // swept with one profile: refined, it gets its two ends
       part.chosen = {worst.first, worst.last};
-      ++chosen;
       queue.push(worst_profile_between(part, worst.part, worst.first, worst.last));
-      continue;
+    } else {
+      part.chosen.push_back(worst.index);
+      queue.push(worst_profile_between(part, worst.part, worst.first, worst.index));
+      queue.push(worst_profile_between(part, worst.part, worst.index, worst.last));
     }
-    part.chosen.push_back(worst.index);
     ++chosen;
-    queue.push(worst_profile_between(part, worst.part, worst.first, worst.index));
-    queue.push(worst_profile_between(part, worst.part, worst.index, worst.last));
   }
   for (Sliced_part& part : parts) std::sort(part.chosen.begin(), part.chosen.end());
   return chosen;
