@@ -638,6 +638,27 @@ TEST(Approximation, RefinesAPartWrongAllRoundBeforeOneWithASpike)
   EXPECT_EQ(parts[1].chosen, std::vector<std::size_t>({0, 10}));
 }
 
+// Control points placed by least squares describe a profile better than the samples they
+// were chosen at: through six control points of a 2 by 1 ellipse, the curve is nearer to
+// it than the polygon or the spline through those samples, by more than half.
+TEST(Approximation, PlacesControlPointsWhereTheirCurveIsNearestToTheProfile)
+{
+  namespace I = GCD::internal;
+  std::vector<I::Vec2> dense;
+  for (int i = 0; i < 1024; ++i)
+    dense.push_back({2. * std::cos(2. * CGAL_PI * i / 1024.), std::sin(2. * CGAL_PI * i / 1024.)});
+  const I::Rectified_curve ellipse{I::resample(dense, true, 64), true};
+  std::vector<I::Controlled_curve> curves{{&ellipse, {}}};
+  EXPECT_EQ(I::choose_control_points(curves, 6), 6u);
+  std::vector<I::Vec2> controls;
+  for (std::size_t i : curves[0].controls) controls.push_back(ellipse.samples[i]);
+  const I::Rectified_curve polygon{I::resample(controls, true, 64), true};
+  const I::Rectified_curve spline{I::resample(I::spline_through(controls, true, 16), true, 64), true};
+  const double through_samples = std::min(I::profile_error(polygon, ellipse), I::profile_error(spline, ellipse));
+  const double fitted = I::profile_error(I::curve_through_controls(curves[0]), ellipse);
+  EXPECT_LT(fitted, 0.5 * through_samples) << "through the samples " << through_samples;
+}
+
 TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)
 {
   namespace S = Synthetic_shapes;

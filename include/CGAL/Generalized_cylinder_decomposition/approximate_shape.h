@@ -566,14 +566,20 @@ that grazes a neighbour at one point is better described than one wrong all roun
 that does not vary along its axis keeps its one profile, and the profiles go to the parts
 that do. The control points are chosen in the same way over all the chosen curves (three to
 begin with on a closed curve, the ends on an open one), the farthest sample from the
-polygon through them first; each curve is then, of the polygon and the centripetal
-Catmull-Rom spline through its control points, the nearer to its profile (the paper
-interpolates control points to higher order; a spline bulges past a rectangle's corners,
-where the polygon keeps them). The surface of a part is swept: at each dense plane, the
+polygon through them first. Each curve is then drawn from its control points as is
+nearest (in mean distance) to its profile: the polygon or the centripetal Catmull-Rom
+spline through the samples chosen, or the polygon or the closed cubic B-spline on as many
+control points placed where their curve is nearest to the profile's samples, by least
+squares (with three rounds of moving each sample's parameter to its nearest point on the
+curve). The paper interpolates control points to higher order; a spline bulges past a
+rectangle's corners, where the polygon keeps them; and six control points placed by least
+squares describe a 2 by 1 ellipse with less than half the mean distance of those at its
+samples. The surface of a part is swept: at each dense plane, the
 interpolation of its neighbouring profile curves (matched with the best cyclic offset),
 placed about the axis: linear between the two around it, as the measure assumes, or along
 the Catmull-Rom spline through the four around it at their places along the axis (the
-paper's higher-order interpolation), whichever is nearer to the part's dense profiles.
+paper's higher-order interpolation), whichever is nearer (in mean distance) to the part's
+dense profiles.
 
 A part keeps its length. At an end on the surface (a capped or rounded end), a closed
 part's end ring is carried on to where the part's faces end along the axis, narrowed in

@@ -8,17 +8,24 @@
 
 // The control points of the chosen profile curves, under one budget for the whole shape:
 // the control points are chosen as Douglas-Peucker chooses them, the farthest sample from
-// the polygon through them over all the curves first, and each curve is then the polygon
-// or the spline through them, whichever is nearer to it (curve_through_controls). A closed
-// curve starts with three control points (its first sample, the sample farthest from it,
-// then the farthest from that polygon), an open one with its two ends.
+// the polygon through them over all the curves first, and each curve is then drawn from
+// them as is nearest to it (curve_through_controls): the polygon or the spline through the
+// samples chosen, or the polygon or the closed B-spline on control points moved to where
+// their curve is nearest to the samples in the least-squares sense. A closed curve starts
+// with three control points (its first sample, the sample farthest from it, then the
+// farthest from that polygon), an open one with its two ends.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
+#include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/profile_selection.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/profile_variation.h>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <queue>
 #include <tuple>
 #include <vector>
@@ -159,23 +166,151 @@ inline std::vector<Vec2> spline_through(const std::vector<Vec2>& controls, bool 
   return spline;
 }
 
+// The parameter of each sample of the curve along the curve fitted to its control points:
+// control point a at a, the samples between two control points evenly between them, so
+// that the fit is finer where the control points are denser.
+inline std::vector<double> sample_parameters(const Controlled_curve& c)
+{
+  const std::size_t n = c.curve->samples.size();
+  std::vector<double> parameter(n, 0.);
+  const auto intervals = control_intervals(c);
+  for (std::size_t a = 0; a < intervals.size(); ++a) {
+    const auto [first, last] = intervals[a];
+    const std::size_t length = (last + n - first) % n;
+    for (std::size_t step = 0; step < length; ++step)
+      parameter[(first + step) % n] = double(a) + double(step) / double(length);
+  }
+  if (!c.curve->closed) parameter[c.controls.back()] = double(intervals.size());
+  return parameter;
+}
+
+// The control points that weigh at parameter `t` of the curve on `k` of them, with their
+// weights: the four around `t` on the closed uniform cubic B-spline (`cubic`), or the two
+// ends of its segment of the polygon (and two more that weigh 0).
+inline std::array<std::pair<std::size_t, double>, 4> fit_weights(double t, std::size_t k, bool closed, bool cubic)
+{
+  const std::size_t segment = std::min(std::size_t(t), closed ? k - 1 : k - 2);
+  const double f = t - double(segment);
+  if (!cubic)
+    return {{{segment, 1. - f}, {(segment + 1) % k, f}, {0, 0.}, {0, 0.}}};
+  const double g = 1. - f;
+  return {{{(segment + k - 1) % k, g * g * g / 6.},
+           {segment, (3. * f * f * f - 6. * f * f + 4.) / 6.},
+           {(segment + 1) % k, (-3. * f * f * f + 3. * f * f + 3. * f + 1.) / 6.},
+           {(segment + 2) % k, f * f * f / 6.}}};
+}
+
+// The control points of the polygon (or, `cubic`, of the closed cubic B-spline) nearest
+// to the samples at `parameter`, in the least-squares sense; a control point on which no
+// sample weighs stays at `previous`.
+inline std::vector<Vec2> least_squares_controls(const Controlled_curve& c, const std::vector<double>& parameter,
+                                                bool cubic, const std::vector<Vec2>& previous)
+{
+  const std::size_t k = c.controls.size();
+  Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(long(k), long(k));
+  Eigen::MatrixXd right = Eigen::MatrixXd::Zero(long(k), 2);
+  for (std::size_t j = 0; j < parameter.size(); ++j) {
+    const auto weights = fit_weights(parameter[j], k, c.curve->closed, cubic);
+    for (const auto& [a, wa] : weights) {
+      right(long(a), 0) += wa * c.curve->samples[j][0];
+      right(long(a), 1) += wa * c.curve->samples[j][1];
+      for (const auto& [b, wb] : weights) normal(long(a), long(b)) += wa * wb;
+    }
+  }
+  for (std::size_t a = 0; a < k; ++a)
+    if (!(normal(long(a), long(a)) > 0.)) {
+      normal(long(a), long(a)) = 1.;
+      right(long(a), 0) = previous[a][0];
+      right(long(a), 1) = previous[a][1];
+    }
+  const Eigen::MatrixXd solution = normal.ldlt().solve(right);
+  std::vector<Vec2> controls(k);
+  for (std::size_t a = 0; a < k; ++a) controls[a] = {solution(long(a), 0), solution(long(a), 1)};
+  return controls;
+}
+
+// The point at `t` of the polygon (or, `cubic`, the closed cubic B-spline) on `controls`.
+inline Vec2 fitted_point(const std::vector<Vec2>& controls, double t, bool closed, bool cubic)
+{
+  Vec2 q{0., 0.};
+  for (const auto& [a, w] : fit_weights(t, controls.size(), closed, cubic))
+    q = {q[0] + w * controls[a][0], q[1] + w * controls[a][1]};
+  return q;
+}
+
+// The polygon (or, `cubic`, the closed cubic B-spline) on as many control points as `c`
+// has, placed by least squares nearest to its samples, `per_span` points a span. Each
+// sample's parameter is then moved to that of the nearest of those points within a span
+// of it and the control points placed again, three times: where the curve bends, the
+// samples are not where their first parameters put them.
+inline std::vector<Vec2> least_squares_curve(const Controlled_curve& c, bool cubic, std::size_t per_span)
+{
+  constexpr int corrections = 3;
+  const std::size_t k = c.controls.size();
+  const bool closed = c.curve->closed;
+  const std::size_t spans = closed ? k : k - 1;
+  std::vector<Vec2> controls;
+  for (std::size_t i : c.controls) controls.push_back(c.curve->samples[i]);
+  std::vector<double> parameter = sample_parameters(c);
+  controls = least_squares_controls(c, parameter, cubic, controls);
+  for (int round = 0; round < corrections; ++round) {
+    for (std::size_t j = 0; j < parameter.size(); ++j) {
+      const long centre = std::lround(parameter[j] * double(per_span));
+      double best = std::numeric_limits<double>::max();
+      for (long m = centre - long(per_span); m <= centre + long(per_span); ++m) {
+        double t = double(m) / double(per_span);
+        if (closed) t = std::fmod(t + double(spans), double(spans));
+        else if (t < 0. || t > double(spans)) continue;
+        const Vec2 q = fitted_point(controls, t, closed, cubic);
+        const double d = norm(sub(q, c.curve->samples[j]));
+        if (d < best) {
+          best = d;
+          parameter[j] = t;
+        }
+      }
+    }
+    controls = least_squares_controls(c, parameter, cubic, controls);
+  }
+  std::vector<Vec2> curve;
+  for (std::size_t i = 0; i < spans; ++i)
+    for (std::size_t j = 0; j < per_span; ++j)
+      curve.push_back(fitted_point(controls, double(i) + double(j) / double(per_span), closed, cubic));
+  if (!closed) curve.push_back(controls.back());
+  return curve;
+}
+
 // The curve through the control points, resampled with as many samples as the original:
-// of the polygon through them and the centripetal Catmull-Rom spline through them, the
-// nearer to the original (Hausdorff distance), so that a round profile is round and a
-// profile with corners keeps them (the spline bulges past a rectangle's corners). The
-// paper's approximation interpolates its control points to higher order; the choice is
-// one bit per curve.
+// of the polygon through them, the centripetal Catmull-Rom spline through them, and the
+// polygon and the closed cubic B-spline on control points placed by least squares, the
+// nearest to the original (profile_error, the mean distance, as the errors M12 and M21 are
+// means), so that a round profile is round and a profile with corners keeps them (a
+// spline bulges past a rectangle's corners). The paper's approximation interpolates its
+// control points to higher order. A control point is two coordinates wherever it lies, so
+// placing it off the samples costs the budget nothing; the choice of curve is two bits.
 inline Rectified_curve curve_through_controls(const Controlled_curve& c)
 {
   constexpr std::size_t points_per_span = 16;
   std::vector<Vec2> controls;
   for (std::size_t i : c.controls) controls.push_back(c.curve->samples[i]);
   const std::size_t samples = c.curve->samples.size();
-  Rectified_curve polygon{resample(controls, c.curve->closed, samples), c.curve->closed};
-  if (controls.size() < 3) return polygon;
-  Rectified_curve spline{resample(spline_through(controls, c.curve->closed, points_per_span), c.curve->closed, samples),
-                         c.curve->closed};
-  return hausdorff_distance(spline, *c.curve) <= hausdorff_distance(polygon, *c.curve) ? spline : polygon;
+  const bool closed = c.curve->closed;
+  std::vector<Rectified_curve> candidates{{resample(controls, closed, samples), closed}};
+  if (controls.size() >= 3) {
+    candidates.push_back({resample(spline_through(controls, closed, points_per_span), closed, samples), closed});
+    candidates.push_back({resample(least_squares_curve(c, false, points_per_span), closed, samples), closed});
+    if (closed)
+      candidates.push_back({resample(least_squares_curve(c, true, points_per_span), closed, samples), closed});
+  }
+  std::size_t best = 0;
+  double best_distance = profile_error(candidates[0], *c.curve);
+  for (std::size_t i = 1; i < candidates.size(); ++i) {
+    const double d = profile_error(candidates[i], *c.curve);
+    if (d < best_distance) {
+      best_distance = d;
+      best = i;
+    }
+  }
+  return candidates[best];
 }
 
 }  // namespace internal

@@ -119,12 +119,12 @@ inline std::vector<Rectified_curve> curves_along(const Sliced_part& part, const 
   return curves;
 }
 
-// The mean distance (Hausdorff, in the plane) from a part's dense profiles to `curves`.
+// The mean, over a part's dense profiles, of their profile_error to `curves`.
 inline double mean_profile_error(const Sliced_part& part, const std::vector<Rectified_curve>& curves)
 {
   double sum = 0.;
   for (std::size_t i = 0; i < curves.size(); ++i)
-    sum += hausdorff_distance(part.curves[part.chosen.front() + i], curves[i]);
+    sum += profile_error(part.curves[part.chosen.front() + i], curves[i]);
   return sum / double(curves.size());
 }
 
