@@ -238,40 +238,47 @@ inline Vec2 fitted_point(const std::vector<Vec2>& controls, double t, bool close
   return q;
 }
 
+// The parameter, within a span of `from`, of the point of the polygon (or, `cubic`, the
+// closed cubic B-spline) on `controls` nearest to `sample`, among those `per_span` to a
+// span.
+inline double nearest_parameter(const std::vector<Vec2>& controls, const Vec2& sample, double from, bool closed,
+                                bool cubic, std::size_t per_span)
+{
+  const double spans = double(closed ? controls.size() : controls.size() - 1);
+  const long centre = std::lround(from * double(per_span));
+  double nearest = from, best = std::numeric_limits<double>::max();
+  for (long m = centre - long(per_span); m <= centre + long(per_span); ++m) {
+    double t = double(m) / double(per_span);
+    if (closed) t = std::fmod(t + spans, spans);
+    else if (t < 0. || t > spans) continue;
+    const double d = norm(sub(fitted_point(controls, t, closed, cubic), sample));
+    if (d < best) {
+      best = d;
+      nearest = t;
+    }
+  }
+  return nearest;
+}
+
 // The polygon (or, `cubic`, the closed cubic B-spline) on as many control points as `c`
-// has, placed by least squares nearest to its samples, `per_span` points a span. Each
-// sample's parameter is then moved to that of the nearest of those points within a span
-// of it and the control points placed again, three times: where the curve bends, the
-// samples are not where their first parameters put them.
-inline std::vector<Vec2> least_squares_curve(const Controlled_curve& c, bool cubic, std::size_t per_span)
+// has, placed by least squares nearest to its samples at `parameter` (sample_parameters),
+// starting from `controls`, `per_span` points a span. Each sample's parameter is then
+// moved to that of the nearest of those points within a span of it and the control points
+// placed again, three times: where the curve bends, the samples are not where their first
+// parameters put them.
+inline std::vector<Vec2> least_squares_curve(const Controlled_curve& c, std::vector<Vec2> controls,
+                                             std::vector<double> parameter, bool cubic, std::size_t per_span)
 {
   constexpr int corrections = 3;
-  const std::size_t k = c.controls.size();
   const bool closed = c.curve->closed;
-  const std::size_t spans = closed ? k : k - 1;
-  std::vector<Vec2> controls;
-  for (std::size_t i : c.controls) controls.push_back(c.curve->samples[i]);
-  std::vector<double> parameter = sample_parameters(c);
   controls = least_squares_controls(c, parameter, cubic, controls);
   for (int round = 0; round < corrections; ++round) {
-    for (std::size_t j = 0; j < parameter.size(); ++j) {
-      const long centre = std::lround(parameter[j] * double(per_span));
-      double best = std::numeric_limits<double>::max();
-      for (long m = centre - long(per_span); m <= centre + long(per_span); ++m) {
-        double t = double(m) / double(per_span);
-        if (closed) t = std::fmod(t + double(spans), double(spans));
-        else if (t < 0. || t > double(spans)) continue;
-        const Vec2 q = fitted_point(controls, t, closed, cubic);
-        const double d = norm(sub(q, c.curve->samples[j]));
-        if (d < best) {
-          best = d;
-          parameter[j] = t;
-        }
-      }
-    }
+    for (std::size_t j = 0; j < parameter.size(); ++j)
+      parameter[j] = nearest_parameter(controls, c.curve->samples[j], parameter[j], closed, cubic, per_span);
     controls = least_squares_controls(c, parameter, cubic, controls);
   }
   std::vector<Vec2> curve;
+  const std::size_t spans = closed ? controls.size() : controls.size() - 1;
   for (std::size_t i = 0; i < spans; ++i)
     for (std::size_t j = 0; j < per_span; ++j)
       curve.push_back(fitted_point(controls, double(i) + double(j) / double(per_span), closed, cubic));
@@ -297,20 +304,15 @@ inline Rectified_curve curve_through_controls(const Controlled_curve& c)
   std::vector<Rectified_curve> candidates{{resample(controls, closed, samples), closed}};
   if (controls.size() >= 3) {
     candidates.push_back({resample(spline_through(controls, closed, points_per_span), closed, samples), closed});
-    candidates.push_back({resample(least_squares_curve(c, false, points_per_span), closed, samples), closed});
-    if (closed)
-      candidates.push_back({resample(least_squares_curve(c, true, points_per_span), closed, samples), closed});
+    const std::vector<double> parameter = sample_parameters(c);
+    for (bool cubic : {false, true})
+      if (closed || !cubic)
+        candidates.push_back(
+            {resample(least_squares_curve(c, controls, parameter, cubic, points_per_span), closed, samples), closed});
   }
-  std::size_t best = 0;
-  double best_distance = profile_error(candidates[0], *c.curve);
-  for (std::size_t i = 1; i < candidates.size(); ++i) {
-    const double d = profile_error(candidates[i], *c.curve);
-    if (d < best_distance) {
-      best_distance = d;
-      best = i;
-    }
-  }
-  return candidates[best];
+  std::vector<double> errors;
+  for (const Rectified_curve& candidate : candidates) errors.push_back(profile_error(candidate, *c.curve));
+  return candidates[std::size_t(std::min_element(errors.begin(), errors.end()) - errors.begin())];
 }
 
 }  // namespace internal
