@@ -659,6 +659,26 @@ TEST(Approximation, PlacesControlPointsWhereTheirCurveIsNearestToTheProfile)
   EXPECT_LT(fitted, 0.5 * through_samples) << "through the samples " << through_samples;
 }
 
+// A control point on which no sample weighs has nothing to be placed by: it stays where it
+// was rather than where a singular system of normal equations would put it. The samples of
+// a square's first side, at parameters in [0, 1), weigh on the first two control points of
+// the polygon only.
+TEST(Approximation, KeepsAControlPointNoSampleWeighsOnWhereItWas)
+{
+  namespace I = GCD::internal;
+  const std::vector<I::Vec2> corners{{0., 0.}, {1., 0.}, {1., 1.}, {0., 1.}};
+  const I::Rectified_curve side{{{0., 0.1}, {0.25, 0.1}, {0.5, 0.1}, {0.75, 0.1}}, true};
+  const I::Controlled_curve curve{&side, {0, 1, 2, 3}};
+  const std::vector<I::Vec2> placed = I::least_squares_controls(curve, {0., 0.25, 0.5, 0.75}, false, corners);
+  ASSERT_EQ(placed.size(), 4u);
+  for (std::size_t a : {2u, 3u}) {
+    EXPECT_EQ(placed[a][0], corners[a][0]) << "control point " << a;
+    EXPECT_EQ(placed[a][1], corners[a][1]) << "control point " << a;
+  }
+  EXPECT_NEAR(placed[0][1], 0.1, 1e-9);
+  EXPECT_NEAR(placed[1][1], 0.1, 1e-9);
+}
+
 TEST(ApproximationErrors, AreZeroForTheSameSurfaceAndTheOffsetOfAWiderOneEveryTime)
 {
   namespace S = Synthetic_shapes;

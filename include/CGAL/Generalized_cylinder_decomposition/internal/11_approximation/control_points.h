@@ -16,7 +16,6 @@
 // farthest from that polygon), an open one with its two ends.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
-#include <CGAL/Generalized_cylinder_decomposition/internal/11_approximation/profile_selection.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/profile_variation.h>
 
 #include <Eigen/Dense>

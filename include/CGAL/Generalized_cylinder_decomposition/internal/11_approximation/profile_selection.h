@@ -83,31 +83,6 @@ struct Worst_profile
   }
 };
 
-// The mean distance from a sample of `from` to the polyline of `to`.
-inline double directed_mean_distance(const Rectified_curve& from, const Rectified_curve& to)
-{
-  const std::size_t n = to.samples.size();
-  const std::size_t segments = to.closed ? n : (n > 1 ? n - 1 : 1);
-  double sum = 0.;
-  for (const Vec2& p : from.samples) {
-    double minimum = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < segments; ++j)
-      minimum = std::min(minimum, squared_distance_to_segment(p, to.samples[j], to.samples[n > 1 ? (j + 1) % n : j]));
-    sum += std::sqrt(minimum);
-  }
-  return from.samples.empty() ? 0. : sum / double(from.samples.size());
-}
-
-// How far a dense profile is from the curve that stands for it: the mean of the two
-// directed mean distances. The mean rather than the Hausdorff distance, as the errors
-// the budget is spent on are mean distances between the surfaces: a section with a
-// spike (where it grazes another part) is not worse described than one that is wrong
-// all round.
-inline double profile_error(const Rectified_curve& a, const Rectified_curve& b)
-{
-  return 0.5 * (directed_mean_distance(a, b) + directed_mean_distance(b, a));
-}
-
 inline Worst_profile worst_profile_between(const Sliced_part& part, std::size_t part_index, std::size_t first,
                                            std::size_t last)
 {

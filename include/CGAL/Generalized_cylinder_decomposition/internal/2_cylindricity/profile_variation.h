@@ -19,7 +19,9 @@
 //
 // Distances between profiles are Hausdorff distances between the samples of one and
 // the polyline of the other (both ways): sample-to-sample distances would add up to half
-// a sample spacing of noise for identical curves sampled with different phases.
+// a sample spacing of noise for identical curves sampled with different phases. The
+// skeleton+profile approximation measures its profile curves by the mean of the same
+// distances instead (profile_error), with the same polyline segments.
 
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/polyline.h>
 #include <CGAL/Generalized_cylinder_decomposition/internal/2_cylindricity/recursive_insertion.h>
@@ -147,6 +149,21 @@ inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, s
   return samples;
 }
 
+// The number of segments of the polyline through the samples of `curve`: a closed one
+// joins its last sample to its first, and a single sample is a segment of no length.
+inline std::size_t polyline_segments(const Rectified_curve& curve)
+{
+  const std::size_t n = curve.samples.size();
+  return curve.closed ? n : (n > 1 ? n - 1 : 1);
+}
+
+// The squared distance from `p` to segment `j` of the polyline through the samples of `curve`.
+inline double squared_distance_to_polyline_segment(const Vec2& p, const Rectified_curve& curve, std::size_t j)
+{
+  const std::size_t n = curve.samples.size();
+  return squared_distance_to_segment(p, curve.samples[j], curve.samples[n > 1 ? (j + 1) % n : j]);
+}
+
 // Largest distance from a sample of `from` to the polyline of `to`, or `at_least` when no
 // sample is farther than that. The search for the nearest segment starts where the
 // previous sample found it and stops as soon as the sample cannot raise the maximum (Taha
@@ -155,8 +172,7 @@ inline std::vector<Vec2> resample(const std::vector<Vec2>& curve, bool closed, s
 // distances passes as the largest found so far.
 inline double directed_hausdorff(const Rectified_curve& from, const Rectified_curve& to, double at_least = 0.)
 {
-  const std::size_t n = to.samples.size();
-  const std::size_t segments = to.closed ? n : (n > 1 ? n - 1 : 1);
+  const std::size_t segments = polyline_segments(to);
   double maximum = at_least * at_least;
   std::size_t hint = 0;
   for (const Vec2& p : from.samples) {
@@ -164,9 +180,7 @@ inline double directed_hausdorff(const Rectified_curve& from, const Rectified_cu
     const std::size_t start = hint;
     for (std::size_t step = 0; step < segments; ++step) {
       const std::size_t j = (start + step) % segments;
-      const Vec2& a = to.samples[j];
-      const Vec2& b = to.samples[n > 1 ? (j + 1) % n : j];
-      const double d = squared_distance_to_segment(p, a, b);
+      const double d = squared_distance_to_polyline_segment(p, to, j);
       if (d < minimum) {
         minimum = d;
         hint = j;
@@ -183,6 +197,29 @@ inline double directed_hausdorff(const Rectified_curve& from, const Rectified_cu
 inline double hausdorff_distance(const Rectified_curve& a, const Rectified_curve& b, double at_least = 0.)
 {
   return directed_hausdorff(b, a, directed_hausdorff(a, b, at_least));
+}
+
+// The mean distance from a sample of `from` to the polyline of `to`.
+inline double directed_mean_distance(const Rectified_curve& from, const Rectified_curve& to)
+{
+  const std::size_t segments = polyline_segments(to);
+  double sum = 0.;
+  for (const Vec2& p : from.samples) {
+    double minimum = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < segments; ++j) minimum = std::min(minimum, squared_distance_to_polyline_segment(p, to, j));
+    sum += std::sqrt(minimum);
+  }
+  return from.samples.empty() ? 0. : sum / double(from.samples.size());
+}
+
+// How far a dense profile is from the curve that stands for it: the mean of the two
+// directed mean distances. The mean rather than the Hausdorff distance, as the errors
+// the budget is spent on are mean distances between the surfaces: a section with a
+// spike (where it grazes another part) is not worse described than one that is wrong
+// all round.
+inline double profile_error(const Rectified_curve& a, const Rectified_curve& b)
+{
+  return 0.5 * (directed_mean_distance(a, b) + directed_mean_distance(b, a));
 }
 
 // Whether each sample of `a` is within `bound` of the sample of `b` of the same index,
