@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <tuple>
 #include <vector>
@@ -142,6 +143,19 @@ inline Vec2 catmull_rom_point(const Vec2* q, double s)
   return lerp(lerp(a1, a2, knot[0], knot[2]), lerp(a2, a3, knot[1], knot[3]), knot[1], knot[2]);
 }
 
+// The points a curve of `spans` spans draws, `per_span` points a span: `point_at(i, f)`,
+// the point at fraction `f` of span `i`, then the end point `end` of an open curve.
+template <class PointAt>
+std::vector<Vec2> evaluated_curve(std::size_t spans, std::size_t per_span, const PointAt& point_at,
+                                  const std::optional<Vec2>& end)
+{
+  std::vector<Vec2> curve;
+  for (std::size_t i = 0; i < spans; ++i)
+    for (std::size_t j = 0; j < per_span; ++j) curve.push_back(point_at(i, double(j) / double(per_span)));
+  if (end) curve.push_back(*end);
+  return curve;
+}
+
 // The centripetal Catmull-Rom spline through `controls` (at least three), cyclic when
 // `closed`, an open one continued past its ends by reflection, `per_span` points a span.
 inline std::vector<Vec2> spline_through(const std::vector<Vec2>& controls, bool closed, std::size_t per_span)
@@ -158,11 +172,9 @@ inline std::vector<Vec2> spline_through(const std::vector<Vec2>& controls, bool 
   } else {
     q.push_back(reflected(controls[k - 1], controls[k - 2]));
   }
-  std::vector<Vec2> spline;
-  for (std::size_t i = 0; i < (closed ? k : k - 1); ++i)
-    for (std::size_t j = 0; j < per_span; ++j) spline.push_back(catmull_rom_point(&q[i], double(j) / double(per_span)));
-  if (!closed) spline.push_back(controls.back());
-  return spline;
+  return evaluated_curve(
+      closed ? k : k - 1, per_span, [&q](std::size_t i, double f) { return catmull_rom_point(&q[i], f); },
+      closed ? std::nullopt : std::optional<Vec2>(controls.back()));
 }
 
 // The parameter of each sample of the curve along the curve fitted to its control points:
@@ -276,13 +288,10 @@ inline std::vector<Vec2> least_squares_curve(const Controlled_curve& c, std::vec
       parameter[j] = nearest_parameter(controls, c.curve->samples[j], parameter[j], closed, cubic, per_span);
     controls = least_squares_controls(c, parameter, cubic, controls);
   }
-  std::vector<Vec2> curve;
-  const std::size_t spans = closed ? controls.size() : controls.size() - 1;
-  for (std::size_t i = 0; i < spans; ++i)
-    for (std::size_t j = 0; j < per_span; ++j)
-      curve.push_back(fitted_point(controls, double(i) + double(j) / double(per_span), closed, cubic));
-  if (!closed) curve.push_back(controls.back());
-  return curve;
+  return evaluated_curve(
+      closed ? controls.size() : controls.size() - 1, per_span,
+      [&](std::size_t i, double f) { return fitted_point(controls, double(i) + f, closed, cubic); },
+      closed ? std::nullopt : std::optional<Vec2>(controls.back()));
 }
 
 // The curve through the control points, resampled with as many samples as the original:
