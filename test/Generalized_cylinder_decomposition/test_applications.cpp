@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/Random.h>
 #include <CGAL/squared_distance_3.h>
 
 #include <boost/graph/connected_components.hpp>
@@ -273,7 +274,10 @@ TEST(Approximation, OfAStraightTubeIsWithinATenthOfAPercent)
   const GCD::Approximation_counts counts = CGAL::approximate_shape(
       d.mesh, d.cylinders, approximation, CGAL::parameters::number_of_profiles(2).number_of_control_points(64));
   EXPECT_EQ(counts.cylinders, 1u);
-  EXPECT_EQ(counts.profiles, 2u);
+  // a straight tube is described about as well by one profile as by two, and a profile
+  // that lowers no error is not spent
+  EXPECT_GE(counts.profiles, 1u);
+  EXPECT_LE(counts.profiles, 2u);
   EXPECT_EQ(counts.control_points, 64u);
   EXPECT_TRUE(CGAL::is_closed(approximation));
   const GCD::Approximation_errors errors = CGAL::measure_approximation_errors(d.mesh, approximation, error_samples);
@@ -352,8 +356,9 @@ TEST(Approximation, SweepsOnlyThroughSectionsWhosePlanesDoNotCrossInsideThem)
 
 // A flat strip bent in its wide plane, as a fish's trunk: at full resolution it is swept
 // best through its lengthwise sections along a straight principal axis, but their two
-// end sections are slivers. Given two profiles, it must be swept along its bend, whose
-// end profiles say what the strip is (along the straight axis: M12 4.6%, M21 1.1%).
+// end sections are slivers. Given at most two profiles, it must be swept along its bend,
+// whose profiles say what the strip is (along the straight axis with two: M12 4.6%, M21
+// 1.1%).
 TEST(Approximation, SweepsAPartAlongTheAxisItsShareOfTheBudgetDescribesBest)
 {
   constexpr double bend_radius = 0.6, bend_angle = 2.;
@@ -371,7 +376,8 @@ TEST(Approximation, SweepsAPartAlongTheAxisItsShareOfTheBudgetDescribesBest)
   Mesh approximation;
   const auto counts = CGAL::approximate_shape(mesh, std::vector<Cylinder>{gc}, approximation,
                                               CGAL::parameters::number_of_profiles(2).number_of_control_points(64));
-  EXPECT_EQ(counts.profiles, 2u);
+  EXPECT_GE(counts.profiles, 1u);
+  EXPECT_LE(counts.profiles, 2u);
   const GCD::Approximation_errors errors = CGAL::measure_approximation_errors(mesh, approximation, error_samples);
   EXPECT_LT(errors.mean_original_to_approximation, 0.25);
   EXPECT_LT(errors.mean_approximation_to_original, 0.25);
@@ -622,6 +628,64 @@ TEST(Approximation, APartKeepsOneProfileUnlessItVaries)
   EXPECT_EQ(parts[1].chosen, std::vector<std::size_t>({5}));
 }
 
+// For each number of profiles, the dynamic programming places them where the summed error
+// of the dense profiles to their sweep is least: on a part that narrows at one point and
+// swells at another, the same as the least of every placement of two to five profiles
+// (both ends and those between), summed here interval by interval.
+TEST(Approximation, PlacesProfilesWhereTheSummedErrorIsLeast)
+{
+  namespace I = GCD::internal;
+  const I::Sliced_part part = part_with_radius([](double z) { return 1. + 0.6 * std::abs(z - 0.3) * std::sin(7. * z); });
+  const std::size_t n = part.curves.size();
+  const auto interval_error = [&part](std::size_t first, std::size_t last) {
+    double sum = 0.;
+    const std::size_t offset = I::best_cyclic_offset(part.curves[first], part.curves[last]);
+    for (std::size_t i = first + 1; i < last; ++i)
+      sum += I::profile_error(part.curves[i], I::interpolate(part.curves[first], part.curves[last], offset,
+                                                             I::interpolation_parameter(part, first, last, i)));
+    return sum;
+  };
+  const I::Profile_placements placements = I::optimal_placements(part, 5);
+  ASSERT_EQ(placements.error.size(), 6u);
+  for (std::size_t k = 2; k <= 5; ++k) {
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t mask = 0; mask < (std::size_t(1) << (n - 2)); ++mask) {  // which sections between the ends
+      std::vector<std::size_t> chosen{0};
+      for (std::size_t i = 1; i + 1 < n; ++i)
+        if (mask & (std::size_t(1) << (i - 1))) chosen.push_back(i);
+      chosen.push_back(n - 1);
+      if (chosen.size() != k) continue;
+      double error = 0.;
+      for (std::size_t c = 0; c + 1 < k; ++c) error += interval_error(chosen[c], chosen[c + 1]);
+      least = std::min(least, error);
+    }
+    EXPECT_NEAR(placements.error[k], least, 1e-12) << k << " profiles";
+    ASSERT_EQ(placements.chosen[k].size(), k);
+    double error = 0.;
+    for (std::size_t c = 0; c + 1 < k; ++c) error += interval_error(placements.chosen[k][c], placements.chosen[k][c + 1]);
+    EXPECT_NEAR(error, least, 1e-12) << k << " profiles";
+  }
+}
+
+// A second profile can gain nothing alone: on a part that swells in the middle, its two
+// ends describe it worse than its middle profile swept unchanged. With room for one more
+// profile, it keeps its middle one and the profile is not spent (the worst-first insertion
+// would give it its ends); with room for two, it takes both at once, its ends and its
+// middle.
+TEST(Approximation, GivesTwoProfilesAtOnceWhereOneAloneGainsNothing)
+{
+  namespace I = GCD::internal;
+  std::vector<I::Sliced_part> parts{part_with_radius([](double) { return 1.; }),
+                                    part_with_radius([](double z) { return 1. + 0.5 * std::sin(CGAL_PI * z); })};
+  const I::Profile_placements swollen = I::optimal_placements(parts[1], 3);
+  EXPECT_GT(swollen.error[2], swollen.error[1]);
+  EXPECT_EQ(I::choose_profiles(parts, 3), 2u);
+  EXPECT_EQ(parts[1].chosen, std::vector<std::size_t>({5}));
+  EXPECT_EQ(I::choose_profiles(parts, 4), 4u);
+  EXPECT_EQ(parts[0].chosen, std::vector<std::size_t>({5}));
+  EXPECT_EQ(parts[1].chosen, std::vector<std::size_t>({0, 5, 10}));
+}
+
 // The budget goes to what is wrong all round before what is wrong at one point: swept
 // with its middle profile, a tube with a spike on one section is far from that section
 // at the spike alone (in Hausdorff distance, over twice as far as the cone's ends are from
@@ -657,6 +721,36 @@ TEST(Approximation, PlacesControlPointsWhereTheirCurveIsNearestToTheProfile)
   const double through_samples = std::min(I::profile_error(polygon, ellipse), I::profile_error(spline, ellipse));
   const double fitted = I::profile_error(I::curve_through_controls(curves[0]), ellipse);
   EXPECT_LT(fitted, 0.5 * through_samples) << "through the samples " << through_samples;
+}
+
+// The nearest-segment search that skips runs of segments by their boxes finds the same
+// minimum as one through every segment: the mean distances between curves of random
+// points (zig-zags, whose nearest segments jump about) equal those of a plain search, to
+// the last bit, closed and open, from one sample up to more segments than the runs cover.
+TEST(Approximation, MeanDistanceEqualsASearchThroughEverySegment)
+{
+  namespace I = GCD::internal;
+  CGAL::Random random(7);
+  const auto random_curve = [&](std::size_t n, bool closed) {
+    I::Rectified_curve c{{}, closed};
+    for (std::size_t k = 0; k < n; ++k) c.samples.push_back({random.get_double(-1., 1.), random.get_double(-1., 1.)});
+    return c;
+  };
+  const auto plain_mean_distance = [](const I::Rectified_curve& from, const I::Rectified_curve& to) {
+    double sum = 0.;
+    for (const I::Vec2& p : from.samples) {
+      double minimum = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < I::polyline_segments(to); ++j)
+        minimum = std::min(minimum, I::squared_distance_to_polyline_segment(p, to, j));
+      sum += std::sqrt(minimum);
+    }
+    return sum / double(from.samples.size());
+  };
+  for (const bool closed : {true, false})
+    for (const std::size_t n : {1u, 2u, 9u, 64u, 300u}) {
+      const I::Rectified_curve from = random_curve(64, true), to = random_curve(n, closed);
+      EXPECT_EQ(I::directed_mean_distance(from, to), plain_mean_distance(from, to)) << n << " samples, closed " << closed;
+    }
 }
 
 // A control point on which no sample weighs has nothing to be placed by: it stays where it

@@ -555,16 +555,21 @@ its own sweep describes), and of them the longest run in which each lies wholly 
 the previous one's plane and that one wholly behind its own, so that no sweep folds over
 itself.
 
-The profile curves are chosen over the whole shape by the measure's recursive insertion:
-each part begins with one profile, the one at the middle of its axis, swept unchanged
-along it; then, while the budget allows, what is worst described in any part is refined:
-a part swept with one profile gets its two end profiles instead, and between two chosen
-profiles the one farthest from their linear interpolation is added. How badly a dense
-profile is described is its mean distance to the curve the sweep puts in its plane, not
-the Hausdorff distance: the errors are mean distances between the surfaces, and a section
-that grazes a neighbour at one point is better described than one wrong all round. A part
-that does not vary along its axis keeps its one profile, and the profiles go to the parts
-that do. The control points are chosen in the same way over all the chosen curves (three to
+A part swept with one profile sweeps the one at the middle of its axis unchanged along it;
+with more, its two end profiles and those between them. How badly a part is described is
+the sum, over its dense profiles, of the mean distance from each to the curve the sweep
+puts in its plane (linearly interpolated between the chosen profiles), not the Hausdorff
+distance: the errors are mean distances between the surfaces, and a section that grazes a
+neighbour at one point is better described than one wrong all round. For each number of
+profiles, where they lie along a part is chosen to make that sum least (dynamic
+programming over the sections), rather than one at a time, the farthest from the
+interpolation of its neighbours first, as the measure's recursive insertion does. The
+profile curves are shared out over the whole shape: each part begins with one, and then,
+while the budget allows, the next go to the part where they lower the sum most per
+profile, up to three at a time (a second profile may gain nothing alone: it trades the
+middle profile for the two ends). A part that does not vary along its axis keeps its one
+profile, and the profiles go to the parts that do. The control points are chosen by the
+recursive insertion over all the chosen curves (three to
 begin with on a closed curve, the ends on an open one), the farthest sample from the
 polygon through them first. Each curve is then drawn from its control points as is
 nearest (in mean distance) to its profile: the polygon or the centripetal Catmull-Rom
@@ -621,7 +626,9 @@ polygon mesh by CGAL's orientation of polygon soups.
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{number_of_profiles}
-    \cgalParamDescription{`#P`, the profile curves over the whole shape; at least one per part is used}
+    \cgalParamDescription{`#P`, the most profile curves over the whole shape; at least one per part is
+                          used, and fewer than asked when no further profile would lower the error
+                          (`Approximation_counts::profiles` says how many)}
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{10 per part with an axis}
   \cgalParamNEnd

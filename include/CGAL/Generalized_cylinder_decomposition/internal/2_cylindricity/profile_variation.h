@@ -28,6 +28,7 @@
 #include <CGAL/Generalized_cylinder_decomposition/internal/0_common/vector_math.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -199,14 +200,71 @@ inline double hausdorff_distance(const Rectified_curve& a, const Rectified_curve
   return directed_hausdorff(b, a, directed_hausdorff(a, b, at_least));
 }
 
-// The mean distance from a sample of `from` to the polyline of `to`.
+// The bounding boxes of runs of consecutive segments of a polyline, so that a search for
+// the segment nearest a point skips the runs whose box lies farther than a segment it has
+// already found: the same minimum as a search through every segment, in a fraction of
+// the distances.
+struct Segment_runs
+{
+  static constexpr std::size_t capacity = 32;
+  std::size_t length = 8;  // segments in a run
+  std::array<std::array<double, 4>, capacity> boxes;  // min x, min y, max x, max y
+  std::size_t count = 0;
+
+  Segment_runs(const Rectified_curve& curve, std::size_t segments)
+  {
+    const std::size_t n = curve.samples.size();
+    if (n == 0 || segments > length * capacity) {  // one run over all: no box skips any
+      count = 1;
+      boxes[0] = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+      length = std::max<std::size_t>(segments, 1);
+      return;
+    }
+    count = (segments + length - 1) / length;
+    for (std::size_t r = 0; r < count; ++r) {
+      auto& box = boxes[r];
+      const Vec2& first = curve.samples[(r * length) % n];
+      box = {first[0], first[1], first[0], first[1]};
+      for (std::size_t j = r * length; j < std::min(segments, (r + 1) * length); ++j) {
+        const Vec2& q = curve.samples[n > 1 ? (j + 1) % n : j];
+        box = {std::min(box[0], q[0]), std::min(box[1], q[1]), std::max(box[2], q[0]), std::max(box[3], q[1])};
+      }
+    }
+  }
+
+  double squared_distance(std::size_t r, const Vec2& p) const
+  {
+    const auto& box = boxes[r];
+    const double dx = std::max({box[0] - p[0], 0., p[0] - box[2]});
+    const double dy = std::max({box[1] - p[1], 0., p[1] - box[3]});
+    return dx * dx + dy * dy;
+  }
+};
+
+// The mean distance from a sample of `from` to the polyline of `to` (infinite when `to`
+// has no sample), the nearest segment searched from the previous sample's, through the
+// runs not farther than it (Segment_runs).
 inline double directed_mean_distance(const Rectified_curve& from, const Rectified_curve& to)
 {
+  if (to.samples.empty()) return from.samples.empty() ? 0. : std::numeric_limits<double>::infinity();
   const std::size_t segments = polyline_segments(to);
+  const Segment_runs runs(to, segments);
   double sum = 0.;
+  std::size_t hint = 0;
   for (const Vec2& p : from.samples) {
-    double minimum = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < segments; ++j) minimum = std::min(minimum, squared_distance_to_polyline_segment(p, to, j));
+    double minimum = squared_distance_to_polyline_segment(p, to, hint);
+    for (std::size_t r = 0; r < runs.count; ++r) {
+      if (runs.squared_distance(r, p) > minimum) continue;
+      const std::size_t end = std::min(segments, (r + 1) * runs.length);
+      for (std::size_t j = r * runs.length; j < end; ++j) {
+        const double d = squared_distance_to_polyline_segment(p, to, j);
+        if (d < minimum) {
+          minimum = d;
+          hint = j;
+        }
+      }
+    }
     sum += std::sqrt(minimum);
   }
   return from.samples.empty() ? 0. : sum / double(from.samples.size());
