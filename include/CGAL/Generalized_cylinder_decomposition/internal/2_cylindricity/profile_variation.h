@@ -158,11 +158,18 @@ inline std::size_t polyline_segments(const Rectified_curve& curve)
   return curve.closed ? n : (n > 1 ? n - 1 : 1);
 }
 
+// The sample at the end of segment `j` of the polyline through the samples of `curve`
+// (it starts at sample `j`).
+inline const Vec2& polyline_segment_end(const Rectified_curve& curve, std::size_t j)
+{
+  const std::size_t n = curve.samples.size();
+  return curve.samples[n > 1 ? (j + 1) % n : j];
+}
+
 // The squared distance from `p` to segment `j` of the polyline through the samples of `curve`.
 inline double squared_distance_to_polyline_segment(const Vec2& p, const Rectified_curve& curve, std::size_t j)
 {
-  const std::size_t n = curve.samples.size();
-  return squared_distance_to_segment(p, curve.samples[j], curve.samples[n > 1 ? (j + 1) % n : j]);
+  return squared_distance_to_segment(p, curve.samples[j], polyline_segment_end(curve, j));
 }
 
 // Largest distance from a sample of `from` to the polyline of `to`, or `at_least` when no
@@ -203,7 +210,7 @@ inline double hausdorff_distance(const Rectified_curve& a, const Rectified_curve
 // The bounding boxes of runs of consecutive segments of a polyline, so that a search for
 // the segment nearest a point skips the runs whose box lies farther than a segment it has
 // already found: the same minimum as a search through every segment, in a fraction of
-// the distances.
+// the distances. The polyline has at least one sample.
 struct Segment_runs
 {
   static constexpr std::size_t capacity = 32;
@@ -213,8 +220,7 @@ struct Segment_runs
 
   Segment_runs(const Rectified_curve& curve, std::size_t segments)
   {
-    const std::size_t n = curve.samples.size();
-    if (n == 0 || segments > length * capacity) {  // one run over all: no box skips any
+    if (segments > length * capacity) {  // one run over all: no box skips any
       count = 1;
       boxes[0] = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                   std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -224,10 +230,10 @@ struct Segment_runs
     count = (segments + length - 1) / length;
     for (std::size_t r = 0; r < count; ++r) {
       auto& box = boxes[r];
-      const Vec2& first = curve.samples[(r * length) % n];
+      const Vec2& first = curve.samples[r * length];
       box = {first[0], first[1], first[0], first[1]};
       for (std::size_t j = r * length; j < std::min(segments, (r + 1) * length); ++j) {
-        const Vec2& q = curve.samples[n > 1 ? (j + 1) % n : j];
+        const Vec2& q = polyline_segment_end(curve, j);
         box = {std::min(box[0], q[0]), std::min(box[1], q[1]), std::max(box[2], q[0]), std::max(box[3], q[1])};
       }
     }
